@@ -1,0 +1,24 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# ink_add_test(<name> SOURCES ... LIBS ... [LABELS unit|loader|gpu|window|tool ...] [TIMEOUT s])
+# One GoogleTest executable; each TEST becomes a ctest entry carrying the labels.
+function(ink_add_test name)
+    cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+    if(NOT ARG_TIMEOUT)
+        set(ARG_TIMEOUT 300)
+    endif()
+    if(NOT ARG_LABELS)
+        set(ARG_LABELS unit)
+    endif()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+        INK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        INK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    ink_target_warnings(${name})
+    gtest_discover_tests(${name}
+        DISCOVERY_TIMEOUT 120
+        PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                   ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}")
+endfunction()
