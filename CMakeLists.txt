@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(warnings)
 include(sanitizers)
 include(shaders)
+include(subdirs)
 
 find_package(Threads REQUIRED)
 find_package(Vulkan REQUIRED)

@@ -22,3 +22,16 @@ function(ink_add_test name)
         PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
                    ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}")
 endfunction()
+
+# ink_add_bench(<name> SOURCES ... LIBS ...): a Google Benchmark executable in build/bin,
+# built by default and not run by ctest.
+function(ink_add_bench name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    find_package(benchmark REQUIRED)
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE
+        INK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        INK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    ink_target_warnings(${name})
+endfunction()

@@ -1,0 +1,1 @@
+ink_add_subdirs()
