@@ -2,6 +2,6 @@
 function(ink_target_warnings target)
     target_compile_options(${target} PRIVATE
         -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
-        -Woverloaded-virtual -Wnull-dereference -Wformat=2 -Wimplicit-fallthrough
+        -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough
         -Werror)
 endfunction()

@@ -3,6 +3,6 @@
 # assets -> scene, gpu.
 foreach(module core ecs timing platform gpu scene assets render app)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-        add_subdirectory(${module})
+        ink_add_subdir_unless_skipped(${module})
     endif()
 endforeach()
