@@ -1,7 +1,9 @@
 # Warnings are errors for project code; third-party headers come in as SYSTEM includes.
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation at -O3
+# (GCC bug 105329).
 function(ink_target_warnings target)
     target_compile_options(${target} PRIVATE
         -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
-        -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough
+        -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Wno-restrict
         -Werror)
 endfunction()

@@ -7,9 +7,11 @@ add_library(ink_gpu
     src/device.cpp
     src/frames.cpp
     src/memory.cpp
+    src/offscreen_presenter.cpp
     src/pipelines.cpp
     src/range_allocator.cpp
     src/readback.cpp
+    src/swapchain_presenter.cpp
     src/types.cpp
     src/upload.cpp
     src/vk.cpp)

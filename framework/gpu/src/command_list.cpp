@@ -58,9 +58,8 @@ void CommandList::begin_pass(const PassDesc& pass) {
                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                               VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT};
-        if (a.load != LoadOp::Load || img.external) {
-            // Old contents are not needed (swapchain images come back undefined each frame):
-            // let the transition discard them.
+        if (a.load != LoadOp::Load) {
+            // Old contents are not needed: let the transition discard them.
             img.state.layout = VK_IMAGE_LAYOUT_UNDEFINED;
         }
         d.transition(cmd, img, target);

@@ -187,6 +187,14 @@ std::optional<CompletedTimestamps> Device::take_completed_timestamps() {
     return std::exchange(m_impl->completed_timestamps, std::nullopt);
 }
 
+bool Device::frame_completed(std::uint64_t serial) const {
+    return m_impl->serials.last_completed() >= serial;
+}
+
+CommandList* Device::current_commands() {
+    return m_impl->recording ? m_impl->command_list.get() : nullptr;
+}
+
 void Device::wait_idle() {
     DeviceImpl& d = *m_impl;
     INK_VK_CHECK(vkDeviceWaitIdle(d.device));

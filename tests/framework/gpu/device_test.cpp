@@ -163,7 +163,7 @@ TEST_F(Device, UploadsTextureWithMipChain) {
     pass.color_count = 1;
     (*cmd)->begin_pass(pass);
     (*cmd)->bind_pipeline(pipe);
-    SetWrite write{0, {}, 0, 0, *tex, *sampler};
+    SetWrite write = SetWrite::of_image(0, *tex, *sampler);
     (*cmd)->bind_transient_set(SET_PASS, std::span(&write, 1));
     const float lod = 2.0f;
     (*cmd)->push_constants(&lod, sizeof(lod));

@@ -43,6 +43,25 @@ struct SetWrite {
     std::uint64_t range = 0;      ///< 0: the whole buffer
     ImageId image;                ///< combined image sampler
     SamplerId sampler;
+
+    /// A uniform or storage buffer binding (range 0: the whole buffer).
+    static SetWrite of_buffer(std::uint32_t binding, BufferId buffer, std::uint64_t offset = 0,
+                              std::uint64_t range = 0) {
+        SetWrite w;
+        w.binding = binding;
+        w.buffer = buffer;
+        w.offset = offset;
+        w.range = range;
+        return w;
+    }
+    /// A combined image sampler binding.
+    static SetWrite of_image(std::uint32_t binding, ImageId image, SamplerId sampler) {
+        SetWrite w;
+        w.binding = binding;
+        w.image = image;
+        w.sampler = sampler;
+        return w;
+    }
 };
 
 /// Fixed descriptor set slots shared by every pipeline (one global pipeline layout).

@@ -120,6 +120,10 @@ class Device {
     std::optional<CompletedTimestamps> take_completed_timestamps();
     /// Blocks until the GPU is idle (setup, resize, readback for screenshots, teardown).
     void wait_idle();
+    /// Whether the frame with this serial is known to have completed on the GPU.
+    [[nodiscard]] bool frame_completed(std::uint64_t serial) const;
+    /// The command list of the frame being recorded (nullptr outside a frame).
+    [[nodiscard]] CommandList* current_commands();
 
     /// Backend access for presenters and tests (framework/gpu only).
     [[nodiscard]] DeviceImpl& impl() { return *m_impl; }

@@ -1,0 +1,14 @@
+# ink_render: API-neutral frame (draw lists, passes, targets, the style library). Includes only
+# the neutral ink/gpu headers, never Vulkan.
+add_library(ink_render
+    src/camera.cpp
+    src/draw_list.cpp
+    src/procedural.cpp
+    src/renderer.cpp
+    src/style_library.cpp)
+add_library(ink::render ALIAS ink_render)
+target_include_directories(ink_render PUBLIC include)
+target_link_libraries(ink_render PUBLIC ink::core ink::gpu ink::scene glm::glm)
+ink_target_warnings(ink_render)
+ink_add_shaders(ink_render_shaders SOURCES shaders/fullscreen.vert shaders/composite.frag)
+add_dependencies(ink_render ink_render_shaders)

@@ -1,0 +1,51 @@
+#pragma once
+// The frame as data: what render_prepare hands the renderer. The renderer reads this list,
+// never the live registry.
+
+#include <ink/core/handle.hpp>
+#include <ink/render/gpu_types.hpp>
+#include <ink/render/pipeline_key.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace ink::render {
+
+/// One draw: a mesh with a material through the pipeline its key selects.
+struct DrawItem {
+    PipelineKey key;
+    MeshHandle mesh;
+    MaterialHandle material;
+    std::uint32_t object = 0;   ///< index into DrawList::objects (the shader's firstInstance)
+    std::uint64_t sort_key = 0; ///< filled by DrawList::sort()
+};
+
+/// Draws of one frame and their per-object data.
+struct DrawList {
+    std::vector<ObjectData> objects;
+    std::vector<DrawItem> items;
+
+    void clear() {
+        objects.clear();
+        items.clear();
+    }
+    /// Adds per-object data; returns its index for DrawItem::object.
+    std::uint32_t add_object(const ObjectData& data) {
+        objects.push_back(data);
+        return static_cast<std::uint32_t>(objects.size() - 1);
+    }
+    /// Orders opaque draws by pipeline key, then material, then mesh, so binds happen only on
+    /// change; blended draws go last. Stable for equal keys.
+    void sort();
+};
+
+/// Camera matrices for a frame (Vulkan clip space: y down, depth 0..1).
+struct RenderView {
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+    glm::vec3 position{0.0f};
+};
+
+} // namespace ink::render

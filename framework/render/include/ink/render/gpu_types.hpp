@@ -1,0 +1,53 @@
+#pragma once
+// C++ mirrors of the GPU data layouts in styles/common/frame.glsl (std140 / std430).
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace ink::render {
+
+/// Most lights a frame shades with.
+inline constexpr int MAX_LIGHTS = 8;
+
+/// One light as the shaders read it (see frame.glsl GpuLight).
+struct GpuLight {
+    glm::vec4 position{0.0f};  ///< xyz world position, w type (0 dir, 1 point, 2 spot)
+    glm::vec4 direction{0.0f}; ///< xyz direction of travel, w cos(outer cone)
+    glm::vec4 diffuse{0.0f};   ///< rgb L_diff, w fall-off k
+    glm::vec4 specular{0.0f};  ///< rgb L_spec, w range
+    glm::vec4 ambient{0.0f};   ///< rgb L_amb, w cos(inner cone)
+};
+
+/// Per-frame uniforms (set 0, binding 0).
+struct FrameUniforms {
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+    glm::mat4 view_proj{1.0f};
+    glm::vec4 camera_pos{0.0f};
+    glm::vec4 viewport{0.0f}; ///< width, height, 1/width, 1/height
+    glm::vec4 params{0.0f};   ///< time, shininess, light count, unused
+    GpuLight lights[MAX_LIGHTS];
+};
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 3 * 16 + MAX_LIGHTS * 80);
+
+/// Per-object data (set 0, binding 1, indexed by firstInstance).
+struct ObjectData {
+    glm::mat4 model{1.0f};
+    glm::mat4 normal_matrix{1.0f};
+    glm::vec4 base_color{1.0f};
+    glm::vec4 emissive{0.0f};   ///< w = 1 for unlit
+    glm::vec4 style{0.0f};      ///< shades, dark floor, bands, hatch scale
+    glm::vec4 thresholds{0.0f};
+    glm::vec4 band_colors[4]{};
+    glm::vec4 outline{0.0f};    ///< rgb colour, w width
+    glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
+    glm::uvec4 ids{0u};         ///< object id, flags (bit0 texture, bit1 uv)
+};
+static_assert(sizeof(ObjectData) == 2 * 64 + 11 * 16);
+
+/// ObjectData::ids.y bits.
+inline constexpr std::uint32_t OBJECT_HAS_TEXTURE = 1u << 0;
+inline constexpr std::uint32_t OBJECT_HAS_UV = 1u << 1;
+
+} // namespace ink::render

@@ -1,0 +1,152 @@
+#include <ink/render/procedural.hpp>
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ink::render {
+
+void compute_bounds(scene::MeshData& mesh) {
+    if (mesh.vertices.empty()) {
+        mesh.bounds_min = mesh.bounds_max = glm::vec3(0.0f);
+        return;
+    }
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(-std::numeric_limits<float>::max());
+    for (const scene::Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    mesh.bounds_min = lo;
+    mesh.bounds_max = hi;
+}
+
+scene::MeshData make_sphere(float radius, int segments, int rings) {
+    scene::MeshData m;
+    m.name = "sphere";
+    m.has_uv = true;
+    for (int r = 0; r <= rings; ++r) {
+        const float v = static_cast<float>(r) / static_cast<float>(rings);
+        const float theta = v * glm::pi<float>();
+        for (int s = 0; s <= segments; ++s) {
+            const float u = static_cast<float>(s) / static_cast<float>(segments);
+            const float phi = u * glm::two_pi<float>();
+            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                        -std::sin(theta) * std::sin(phi));
+            m.vertices.push_back({n * radius, n, n, {u, v}});
+        }
+    }
+    const auto row = static_cast<std::uint32_t>(segments + 1);
+    for (std::uint32_t r = 0; r < static_cast<std::uint32_t>(rings); ++r) {
+        for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
+            const std::uint32_t a = r * row + s;
+            const std::uint32_t b = a + row;
+            // Counter-clockwise seen from outside.
+            if (r != 0) {
+                m.indices.insert(m.indices.end(), {a, b, a + 1});
+            }
+            if (r + 1 != static_cast<std::uint32_t>(rings)) {
+                m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
+            }
+        }
+    }
+    compute_bounds(m);
+    return m;
+}
+
+scene::MeshData make_torus(float major, float minor, int major_segments, int minor_segments) {
+    scene::MeshData m;
+    m.name = "torus";
+    m.has_uv = true;
+    for (int i = 0; i <= major_segments; ++i) {
+        const float u = static_cast<float>(i) / static_cast<float>(major_segments);
+        const float phi = u * glm::two_pi<float>();
+        const glm::vec3 centre(std::cos(phi) * major, 0.0f, -std::sin(phi) * major);
+        const glm::vec3 out(std::cos(phi), 0.0f, -std::sin(phi));
+        for (int j = 0; j <= minor_segments; ++j) {
+            const float v = static_cast<float>(j) / static_cast<float>(minor_segments);
+            const float theta = v * glm::two_pi<float>();
+            const glm::vec3 n = out * std::cos(theta) + glm::vec3(0.0f, 1.0f, 0.0f) * std::sin(theta);
+            m.vertices.push_back({centre + n * minor, n, n, {u * 4.0f, v}});
+        }
+    }
+    const auto row = static_cast<std::uint32_t>(minor_segments + 1);
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(major_segments); ++i) {
+        for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(minor_segments); ++j) {
+            const std::uint32_t a = i * row + j;
+            const std::uint32_t b = a + row;
+            m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+        }
+    }
+    compute_bounds(m);
+    return m;
+}
+
+scene::MeshData make_cube(float half) {
+    scene::MeshData m;
+    m.name = "cube";
+    m.has_uv = true;
+    struct Face {
+        glm::vec3 n, u, v;
+    };
+    const Face faces[6] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                           {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                           {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+    for (const Face& f : faces) {
+        const auto base = static_cast<std::uint32_t>(m.vertices.size());
+        const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (const glm::vec2& c : corners) {
+            const glm::vec3 p = (f.n + f.u * c.x + f.v * c.y) * half;
+            // Every copy of a corner shares the same outline normal: the corner direction.
+            m.vertices.push_back({p, f.n, glm::normalize(p), (c + 1.0f) * 0.5f});
+        }
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    compute_bounds(m);
+    return m;
+}
+
+scene::MeshData make_plane(float half, int divisions) {
+    scene::MeshData m;
+    m.name = "plane";
+    m.has_uv = true;
+    divisions = std::max(1, divisions);
+    const glm::vec3 up(0.0f, 1.0f, 0.0f);
+    for (int z = 0; z <= divisions; ++z) {
+        for (int x = 0; x <= divisions; ++x) {
+            const float u = static_cast<float>(x) / static_cast<float>(divisions);
+            const float v = static_cast<float>(z) / static_cast<float>(divisions);
+            m.vertices.push_back(
+                {{(u * 2.0f - 1.0f) * half, 0.0f, (v * 2.0f - 1.0f) * half}, up, up, {u, v}});
+        }
+    }
+    const auto row = static_cast<std::uint32_t>(divisions + 1);
+    for (std::uint32_t z = 0; z < static_cast<std::uint32_t>(divisions); ++z) {
+        for (std::uint32_t x = 0; x < static_cast<std::uint32_t>(divisions); ++x) {
+            const std::uint32_t a = z * row + x;
+            const std::uint32_t b = a + row;
+            m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+        }
+    }
+    compute_bounds(m);
+    return m;
+}
+
+std::optional<scene::MeshData> make_named_mesh(std::string_view name) {
+    if (name == "sphere") {
+        return make_sphere();
+    }
+    if (name == "torus") {
+        return make_torus();
+    }
+    if (name == "cube") {
+        return make_cube();
+    }
+    if (name == "plane") {
+        return make_plane(1.0f, 8);
+    }
+    return std::nullopt;
+}
+
+} // namespace ink::render

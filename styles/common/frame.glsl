@@ -1,0 +1,49 @@
+// Frame and object data shared by every style. Mirrors ink/render/gpu_types.hpp (std140/std430).
+// set 0 binding 0: FrameUniforms; set 0 binding 1: ObjectData[] (indexed by gl_InstanceIndex via
+// firstInstance); set 1 binding 0: base colour texture (sRGB, sampled as linear).
+#ifndef INK_FRAME_GLSL
+#define INK_FRAME_GLSL
+
+#define INK_MAX_LIGHTS 8
+#define INK_LIGHT_DIRECTIONAL 0
+#define INK_LIGHT_POINT 1
+#define INK_LIGHT_SPOT 2
+
+struct GpuLight {
+    vec4 position;  // xyz world position (point, spot); w = type
+    vec4 direction; // xyz direction the light travels (directional, spot); w = cos(outer cone)
+    vec4 diffuse;   // rgb L_diff; w = k of the diffuse fall-off DFO = min(k / r^2, 1)
+    vec4 specular;  // rgb L_spec; w = range (0: unlimited)
+    vec4 ambient;   // rgb L_amb; w = cos(inner cone)
+};
+
+layout(set = 0, binding = 0, std140) uniform FrameUniforms {
+    mat4 view;
+    mat4 proj;
+    mat4 view_proj;
+    vec4 camera_pos; // xyz world position
+    vec4 viewport;   // width, height, 1/width, 1/height
+    vec4 params;     // x time (s), y shininess, z light count, w unused
+    GpuLight lights[INK_MAX_LIGHTS];
+} frame;
+
+struct ObjectData {
+    mat4 model;
+    mat4 normal_matrix;  // inverse-transpose of model (upper 3x3 used)
+    vec4 base_color;     // linear RGBA
+    vec4 emissive;       // rgb linear emissive; w = 1 for unlit materials
+    vec4 style;          // x shades n_s, y dark floor, z band count, w hatch scale
+    vec4 thresholds;     // cel-bands thresholds
+    vec4 band_colors[4]; // cel-bands colours (rgb)
+    vec4 outline;        // rgb colour, w width
+    vec4 uv_transform;   // xy offset, zw scale
+    uvec4 ids;           // x object id, y flags (bit0 has texture, bit1 has uv), z/w unused
+};
+
+layout(set = 0, binding = 1, std430) readonly buffer Objects {
+    ObjectData objects[];
+};
+
+layout(set = 1, binding = 0) uniform sampler2D u_base_color;
+
+#endif

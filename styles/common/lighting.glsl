@@ -1,0 +1,48 @@
+// The paper's lighting: per light, C_bright += DFO * (L_diff * diffuse + L_spec * specular +
+// L_amb) with the diffuse fall-off DFO = min(k / r^2, 1) (1 for directional lights), Lambert
+// diffuse and Phong specular. Needs frame.glsl. C++ reference: styles/common/lighting.hpp.
+#ifndef INK_LIGHTING_GLSL
+#define INK_LIGHTING_GLSL
+
+// Light arriving at a surface point, split so styles can use the diffuse part alone.
+struct LightSum {
+    vec3 diffuse;  // sum of DFO * (L_diff * diffuse + L_amb)
+    vec3 specular; // sum of DFO * L_spec * specular
+};
+
+LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir) {
+    LightSum sum = LightSum(vec3(0.0), vec3(0.0));
+    int count = int(frame.params.z);
+    float shininess = frame.params.y;
+    for (int i = 0; i < count; ++i) {
+        GpuLight light = frame.lights[i];
+        int type = int(light.position.w);
+        vec3 l;
+        float dfo = 1.0;
+        float cone = 1.0;
+        if (type == INK_LIGHT_DIRECTIONAL) {
+            l = -normalize(light.direction.xyz);
+        } else {
+            vec3 to_light = light.position.xyz - world_pos;
+            float r2 = max(dot(to_light, to_light), 1e-8);
+            l = to_light * inversesqrt(r2);
+            dfo = min(light.diffuse.w / r2, 1.0);
+            float range = light.specular.w;
+            if (range > 0.0 && r2 > range * range) {
+                dfo = 0.0;
+            }
+            if (type == INK_LIGHT_SPOT) {
+                float c = dot(-l, normalize(light.direction.xyz));
+                cone = smoothstep(light.direction.w, light.ambient.w, c);
+            }
+        }
+        float diffuse = max(dot(n, l), 0.0) * cone;
+        vec3 r = reflect(-l, n);
+        float specular = diffuse > 0.0 ? pow(max(dot(r, view_dir), 0.0), shininess) * cone : 0.0;
+        sum.diffuse += dfo * (light.diffuse.rgb * diffuse + light.ambient.rgb);
+        sum.specular += dfo * light.specular.rgb * specular;
+    }
+    return sum;
+}
+
+#endif

@@ -1,0 +1,40 @@
+// Inputs every scene-pass fragment shader shares (from mesh.vert) and the surface base colour.
+// Needs frame.glsl and color.glsl.
+#ifndef INK_SURFACE_GLSL
+#define INK_SURFACE_GLSL
+
+layout(location = 0) in vec3 v_world_pos;
+layout(location = 1) in vec3 v_world_normal;
+layout(location = 2) in vec3 v_view_normal;
+layout(location = 3) in vec2 v_uv;
+layout(location = 4) flat in uint v_object;
+
+layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
+layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
+layout(location = 2) out uint o_id;      // object id (0 = background)
+
+// Base colour in linear RGBA: material factor times texture.
+vec4 surface_base_color() {
+    ObjectData obj = objects[v_object];
+    vec4 c = obj.base_color;
+    if ((obj.ids.y & 1u) != 0u) {
+        vec2 uv = v_uv * obj.uv_transform.zw + obj.uv_transform.xy;
+        c *= texture(u_base_color, uv);
+    }
+    return c;
+}
+
+// Writes the normal and id targets every style must fill.
+void write_gbuffer(vec3 n) {
+    vec4 view_pos = frame.view * vec4(v_world_pos, 1.0);
+    o_normal = vec4(normalize(mat3(frame.view) * n), -view_pos.z);
+    o_id = objects[v_object].ids.x;
+}
+
+// Front-facing world normal.
+vec3 surface_normal() {
+    vec3 n = normalize(v_world_normal);
+    return gl_FrontFacing ? n : -n;
+}
+
+#endif
