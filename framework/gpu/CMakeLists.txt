@@ -6,6 +6,7 @@ add_library(ink_gpu
     src/context.cpp
     src/device.cpp
     src/frames.cpp
+    src/glfw_surface.cpp
     src/memory.cpp
     src/offscreen_presenter.cpp
     src/pipelines.cpp
@@ -17,7 +18,7 @@ add_library(ink_gpu
     src/vk.cpp)
 add_library(ink::gpu ALIAS ink_gpu)
 target_include_directories(ink_gpu PUBLIC include)
-target_link_libraries(ink_gpu PUBLIC ink::core PRIVATE Vulkan::Vulkan)
+target_link_libraries(ink_gpu PUBLIC ink::core PRIVATE Vulkan::Vulkan glfw)
 ink_target_warnings(ink_gpu)
 # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose (the Vulkan idiom).
 target_compile_options(ink_gpu PRIVATE -Wno-missing-field-initializers)

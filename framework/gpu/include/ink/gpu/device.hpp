@@ -54,6 +54,9 @@ class Device {
   public:
     /// Headless device (no surface).
     static Result<std::unique_ptr<Device>> create(const DeviceOptions& options);
+    /// Device presenting to a GLFW window (`glfw_window` is a GLFWwindow*).
+    static Result<std::unique_ptr<Device>> create_windowed(void* glfw_window,
+                                                           const DeviceOptions& options);
     /// Device created over an existing context (windowed: the context carries the surface).
     static Result<std::unique_ptr<Device>> create(std::unique_ptr<Context> context,
                                                   const DeviceOptions& options);

@@ -1,0 +1,172 @@
+// Window test (run under Xvfb by scripts/test): a real GLFW window with a swapchain renders 60
+// frames, is resized to 640x360, minimised and restored, renders 60 more, with validation on.
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/presenter.hpp>
+#include <ink/gpu/vulkan/context.hpp>
+#include <ink/platform/window.hpp>
+#include <ink/render/camera.hpp>
+#include <ink/render/procedural.hpp>
+#include <ink/render/renderer.hpp>
+#include <ink/styles/builtin.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+using namespace ink;
+
+// Starts a window manager on the display when one is installed: without one, X servers ignore
+// iconify requests and the minimise step would test nothing.
+class WindowManager {
+  public:
+    WindowManager() {
+        if (std::system("command -v openbox >/dev/null 2>&1") != 0) {
+            return;
+        }
+        m_pid = fork();
+        if (m_pid == 0) {
+            execlp("openbox", "openbox", "--sm-disable", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    ~WindowManager() {
+        if (m_pid > 0) {
+            kill(m_pid, SIGTERM);
+            waitpid(m_pid, nullptr, 0);
+        }
+    }
+    [[nodiscard]] bool running() const { return m_pid > 0; }
+
+  private:
+    pid_t m_pid = -1;
+};
+
+struct Frames {
+    int drawn = 0;
+    int skipped = 0;
+};
+
+TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
+    if (!platform::display_available()) {
+        GTEST_SKIP() << "no display (scripts/test runs window tests under Xvfb)";
+    }
+    WindowManager wm;
+    const auto before = gpu::Context::process_validation_counts().total();
+    {
+        auto window = platform::Window::create({"inkwell window test", 1280, 720, true, true});
+        ASSERT_TRUE(window) << window.error().message;
+        gpu::DeviceOptions options;
+        options.validation = true;
+        options.pipeline_cache = "none";
+        auto device = gpu::Device::create_windowed((*window)->native_handle(), options);
+        ASSERT_TRUE(device) << device.error().message;
+        platform::Window& win = **window;
+        auto presenter = gpu::SwapchainPresenter::create(
+            **device, [&] { return gpu::Extent{win.framebuffer_width(), win.framebuffer_height()}; },
+            true);
+        ASSERT_TRUE(presenter) << presenter.error().message;
+
+        render::StyleLibrary styles;
+        styles::register_builtin_styles(styles);
+        render::Renderer renderer(**device, styles);
+        const scene::MeshData mesh = render::make_torus();
+        auto mesh_handle = renderer.add_mesh(mesh);
+        ASSERT_TRUE(mesh_handle);
+        ASSERT_TRUE(renderer.finish_uploads());
+        render::DrawList draws;
+        render::ObjectData object;
+        object.base_color = {0.8f, 0.4f, 0.2f, 1.0f};
+        object.ids = {1u, 0u, 0u, 0u};
+        render::DrawItem item;
+        item.mesh = *mesh_handle;
+        item.material = renderer.default_material();
+        item.object = draws.add_object(object);
+        draws.items.push_back(item);
+        render::GpuLight light;
+        light.position = {-3.0f, 4.0f, 5.0f, 1.0f};
+        light.diffuse = {1.0f, 1.0f, 1.0f, 10000.0f};
+        const render::PipelineKey keys[] = {item.key};
+        ASSERT_TRUE(styles.prewarm(**device, keys));
+        styles.freeze();
+
+        auto frame = [&](Frames& count) {
+            win.poll();
+            auto cmd = (*device)->begin_frame();
+            ASSERT_TRUE(cmd) << cmd.error().message;
+            auto target = (*presenter)->acquire();
+            ASSERT_TRUE(target) << target.error().message;
+            if (!*target || win.minimized()) {
+                if (*target) {
+                    // Acquired just before minimising: present a plain frame to release it.
+                    render::FrameInput input;
+                    input.draws = &draws;
+                    input.view = render::frame_bounds(mesh.bounds_min, mesh.bounds_max, 1.0f);
+                    ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
+                    ASSERT_TRUE((*presenter)->present());
+                } else {
+                    (*device)->abandon_frame();
+                }
+                ++count.skipped;
+                return;
+            }
+            const gpu::Extent e = (*target)->extent;
+            render::FrameInput input;
+            input.draws = &draws;
+            input.lights = std::span(&light, 1);
+            input.view = render::frame_bounds(mesh.bounds_min, mesh.bounds_max,
+                                              static_cast<float>(e.width) /
+                                                  static_cast<float>(e.height));
+            ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
+            auto presented = (*presenter)->present();
+            ASSERT_TRUE(presented) << presented.error().message;
+            ++count.drawn;
+        };
+
+        Frames first;
+        while (first.drawn < 60) {
+            frame(first);
+            ASSERT_LT(first.skipped, 100);
+        }
+        EXPECT_EQ((*presenter)->extent(), (gpu::Extent{1280, 720}));
+
+        const auto generation = (*presenter)->generation();
+        win.set_size(640, 360);
+        for (int i = 0; i < 200 && (*presenter)->extent() != gpu::Extent{640, 360}; ++i) {
+            Frames resize;
+            frame(resize);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        EXPECT_EQ((*presenter)->extent(), (gpu::Extent{640, 360}));
+        EXPECT_GT((*presenter)->generation(), generation) << "swapchain recreated on resize";
+
+        win.minimize();
+        Frames minimised;
+        for (int i = 0; i < 30; ++i) {
+            frame(minimised);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        if (wm.running()) {
+            EXPECT_GT(minimised.skipped, 0) << "frames are skipped while minimised";
+        }
+        win.restore();
+        Frames second;
+        for (int i = 0; second.drawn < 60; ++i) {
+            frame(second);
+            ASSERT_LT(i, 1000) << "window did not come back after restore";
+        }
+        EXPECT_EQ(styles.pipeline(**device, item.key).ok(), true);
+    }
+    EXPECT_EQ(gpu::Context::process_validation_counts().total(), before)
+        << "validation messages during the window test (see log)";
+}
+
+} // namespace
