@@ -1,6 +1,9 @@
-# ink_scene: the framework's components (header-only for now; hierarchy and transform
-# propagation join it with the ECS).
-add_library(ink_scene INTERFACE)
+# ink_scene: the framework's components (components.hpp, mesh_data.hpp), the entity hierarchy
+# and transform propagation on top of the ECS.
+add_library(ink_scene
+    src/hierarchy.cpp
+    src/transform_system.cpp)
 add_library(ink::scene ALIAS ink_scene)
-target_include_directories(ink_scene INTERFACE include)
-target_link_libraries(ink_scene INTERFACE ink::core glm::glm)
+target_include_directories(ink_scene PUBLIC include)
+target_link_libraries(ink_scene PUBLIC ink::core ink::ecs glm::glm)
+ink_target_warnings(ink_scene)

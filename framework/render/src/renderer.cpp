@@ -337,7 +337,7 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input,
         hud.colors[0] = {output, gpu::LoadOp::Load};
         hud.color_count = 1;
         cmd.begin_pass(hud);
-        m_overlay(cmd, extent);
+        m_overlay(cmd, extent, m_device.image_format(output));
         cmd.end_pass();
         cmd.write_timestamp();
     }

@@ -49,8 +49,8 @@ struct FrameInput {
 };
 
 /// Records extra work after the composite (the HUD): called with the output image bound as
-/// the only colour attachment of an open pass.
-using OverlayFn = std::function<void(gpu::CommandList&, gpu::Extent)>;
+/// the only colour attachment of an open pass of the given size and format.
+using OverlayFn = std::function<void(gpu::CommandList&, gpu::Extent, gpu::Format)>;
 
 /// Names of the passes the renderer times, in timestamp order (2 timestamps each).
 inline constexpr std::array<const char*, 3> PASS_NAMES = {"scene", "composite", "hud"};
