@@ -1,0 +1,148 @@
+// bench-render: cost of one lit 1280x720 frame on the current device (lavapipe here) for a
+// scene of ~100k triangles, and the page faults per frame (glibc malloc tuning on vs off:
+// run once as is and once with INK_MALLOC_TUNING=0; tuning must happen before the instance).
+#include <ink/core/malloc_tuning.hpp>
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/presenter.hpp>
+#include <ink/render/camera.hpp>
+#include <ink/render/procedural.hpp>
+#include <ink/render/renderer.hpp>
+#include <ink/styles/builtin.hpp>
+
+#include <benchmark/benchmark.h>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+using namespace ink;
+
+long minor_faults() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+}
+
+struct Scene {
+    std::unique_ptr<gpu::Device> device;
+    std::unique_ptr<render::StyleLibrary> styles;
+    std::unique_ptr<render::Renderer> renderer;
+    std::unique_ptr<gpu::OffscreenPresenter> presenter;
+    render::DrawList draws;
+    std::vector<render::GpuLight> lights;
+    render::RenderView view;
+    std::uint64_t triangles = 0;
+};
+
+std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
+    auto s = std::make_unique<Scene>();
+    auto device = gpu::Device::create({});
+    if (!device) {
+        std::fprintf(stderr, "bench-render: %s\n", device.error().message.c_str());
+        return nullptr;
+    }
+    s->device = std::move(*device);
+    s->styles = std::make_unique<render::StyleLibrary>();
+    styles::register_builtin_styles(*s->styles);
+    s->renderer = std::make_unique<render::Renderer>(*s->device, *s->styles);
+    // 5 x 5 grid alternating spheres and tori: ~100k triangles.
+    const scene::MeshData sphere = render::make_sphere(0.8f, 64, 32);
+    const scene::MeshData torus = render::make_torus(0.7f, 0.25f, 64, 32);
+    auto sphere_h = s->renderer->add_mesh(sphere);
+    auto torus_h = s->renderer->add_mesh(torus);
+    if (!sphere_h || !torus_h || !s->renderer->finish_uploads()) {
+        return nullptr;
+    }
+    for (int z = 0; z < 5; ++z) {
+        for (int x = 0; x < 5; ++x) {
+            const bool is_sphere = (x + z) % 2 == 0;
+            render::ObjectData obj;
+            obj.model = glm::translate(glm::mat4(1.0f), glm::vec3((x - 2) * 2.2f, 0.0f, (z - 2) * 2.2f));
+            obj.normal_matrix = glm::inverseTranspose(obj.model);
+            obj.base_color = glm::vec4(0.3f + 0.15f * x, 0.5f, 0.9f - 0.15f * z, 1.0f);
+            obj.ids = {static_cast<std::uint32_t>(z * 5 + x + 1), 0u, 0u, 0u};
+            render::DrawItem item;
+            item.mesh = is_sphere ? *sphere_h : *torus_h;
+            item.material = s->renderer->default_material();
+            item.object = s->draws.add_object(obj);
+            s->draws.items.push_back(item);
+            s->triangles += (is_sphere ? sphere.indices.size() : torus.indices.size()) / 3;
+        }
+    }
+    s->draws.sort();
+    render::GpuLight key;
+    key.position = {-6.0f, 8.0f, 8.0f, 1.0f};
+    key.diffuse = {1.0f, 0.95f, 0.9f, 10000.0f};
+    key.specular = {0.4f, 0.4f, 0.4f, 0.0f};
+    key.ambient = {0.05f, 0.05f, 0.06f, 1.0f};
+    s->lights = {key};
+    s->view = render::frame_bounds({-6, -1, -6}, {6, 1, 6},
+                                   static_cast<float>(width) / static_cast<float>(height));
+    const render::PipelineKey keys[] = {render::PipelineKey{}};
+    if (!s->styles->prewarm(*s->device, keys)) {
+        return nullptr;
+    }
+    s->styles->freeze();
+    s->presenter = std::make_unique<gpu::OffscreenPresenter>(*s->device, gpu::Extent{width, height});
+    return s;
+}
+
+bool frame(Scene& s) {
+    auto cmd = s.device->begin_frame();
+    if (!cmd) {
+        return false;
+    }
+    auto target = s.presenter->acquire();
+    render::FrameInput input;
+    input.view = s.view;
+    input.lights = s.lights;
+    input.draws = &s.draws;
+    if (!s.renderer->record(**cmd, input, (*target)->image)) {
+        return false;
+    }
+    return s.presenter->present().ok();
+}
+
+void lit_frame_1280x720(benchmark::State& state) {
+    auto scene = make_scene(1280, 720);
+    if (!scene) {
+        state.SkipWithError("no Vulkan device or scene setup failed");
+        return;
+    }
+    for (int i = 0; i < 5; ++i) { // warm-up: caches, first-use allocations
+        frame(*scene);
+    }
+    const long faults_before = minor_faults();
+    for (auto _ : state) {
+        if (!frame(*scene)) {
+            state.SkipWithError("frame failed");
+            break;
+        }
+    }
+    scene->device->wait_idle();
+    const long faults = minor_faults() - faults_before;
+    state.counters["triangles"] = static_cast<double>(scene->triangles);
+    state.counters["page_faults_per_frame"] =
+        static_cast<double>(faults) / static_cast<double>(state.iterations());
+    state.counters["malloc_tuned"] = malloc_tuned() ? 1.0 : 0.0;
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(lit_frame_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+} // namespace
+
+int main(int argc, char** argv) {
+    ink::tune_malloc(); // before any Vulkan instance; INK_MALLOC_TUNING=0 turns it off
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

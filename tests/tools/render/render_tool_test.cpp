@@ -1,0 +1,170 @@
+// End-to-end tests of inkwell-render: the binary as a user runs it, the PNG as a user sees it.
+#include <OpenImageIO/imageio.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-render";
+
+int run(const std::string& args, std::string* output = nullptr) {
+    const fs::path log = fs::temp_directory_path() / "inkwell-render-test.log";
+    const std::string cmd = TOOL.string() + " " + args + " >" + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (output != nullptr) {
+        std::string text;
+        if (FILE* f = std::fopen(log.c_str(), "r")) {
+            char buf[4096];
+            std::size_t n;
+            while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) {
+                text.append(buf, n);
+            }
+            std::fclose(f);
+        }
+        *output = text;
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+    [[nodiscard]] const std::uint8_t* at(int x, int y) const {
+        return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
+    }
+};
+
+Image load(const fs::path& path) {
+    Image img;
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        return img;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    img.width = spec.width;
+    img.height = spec.height;
+    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
+    EXPECT_EQ(spec.nchannels, 4);
+    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, img.rgba.data());
+    in->close();
+    return img;
+}
+
+fs::path temp(const std::string& name) {
+    return fs::temp_directory_path() / ("inkwell-render-test-" + name);
+}
+
+TEST(RenderTool, TorusIsLitFromTheLightsSideOnAWhiteBackground) {
+    const fs::path out = temp("torus.png");
+    fs::remove(out);
+    std::string log;
+    ASSERT_EQ(run("--mesh torus --width 1280 --height 720 --validate --out " + out.string(), &log),
+              0)
+        << log;
+    EXPECT_NE(log.find(out.string()), std::string::npos) << "prints the path it wrote";
+    const Image img = load(out);
+    ASSERT_EQ(img.width, 1280);
+    ASSERT_EQ(img.height, 720);
+    // Background where there is no geometry: the corners are paper white.
+    for (auto [x, y] : {std::pair{0, 0}, {1279, 0}, {0, 719}, {1279, 719}}) {
+        const std::uint8_t* p = img.at(x, y);
+        EXPECT_EQ(p[0] + p[1] + p[2], 3 * 255) << x << "," << y;
+    }
+    // Torus pixels: anything not paper white. The key light is up and to the left.
+    double left = 0;
+    double right = 0;
+    std::size_t left_n = 0;
+    std::size_t right_n = 0;
+    std::size_t black = 0;
+    int min_x = img.width;
+    int max_x = 0;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            if (p[0] == 255 && p[1] == 255 && p[2] == 255) {
+                continue;
+            }
+            const double luma = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+            black += (p[0] == 0 && p[1] == 0 && p[2] == 0) ? 1 : 0;
+            min_x = std::min(min_x, x);
+            max_x = std::max(max_x, x);
+            if (x < img.width / 2) {
+                left += luma;
+                ++left_n;
+            } else {
+                right += luma;
+                ++right_n;
+            }
+        }
+    }
+    const std::size_t covered = left_n + right_n;
+    EXPECT_GT(covered, static_cast<std::size_t>(img.width * img.height / 20)) << "torus visible";
+    EXPECT_LT(covered, static_cast<std::size_t>(img.width * img.height / 2)) << "and framed";
+    EXPECT_EQ(black, 0u) << "no NaN (NaN turns into black) and no unlit holes";
+    ASSERT_GT(left_n, 0u);
+    ASSERT_GT(right_n, 0u);
+    EXPECT_GT(left / static_cast<double>(left_n), right / static_cast<double>(right_n) + 10.0)
+        << "the side facing the light is brighter";
+    EXPECT_LT(std::abs((min_x + max_x) / 2 - img.width / 2), img.width / 10) << "centred";
+}
+
+TEST(RenderTool, BadArgumentsExitWithTwoAndOneLine) {
+    std::string log;
+    EXPECT_EQ(run("--mesh teapot --out " + temp("x.png").string(), &log), 2);
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    EXPECT_EQ(run("--width 0", &log), 2);
+    EXPECT_EQ(run("--no-such-flag", &log), 2);
+    EXPECT_EQ(run("--style no-such-style --out " + temp("x.png").string(), &log), 2);
+    EXPECT_NE(log.find("no-such-style"), std::string::npos) << log;
+}
+
+TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
+    std::string log;
+    EXPECT_EQ(run("--mesh cube --out /nonexistent-dir/x.png", &log), 2);
+    EXPECT_NE(log.find("/nonexistent-dir"), std::string::npos) << log;
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    const fs::path dir = temp("is-a-dir.png");
+    fs::create_directories(dir);
+    EXPECT_EQ(run("--mesh cube --out " + dir.string(), &log), 2);
+    fs::remove_all(dir);
+}
+
+TEST(RenderTool, HelpDocumentsEveryFlag) {
+    std::string help;
+    ASSERT_EQ(run("--help", &help), 0);
+    for (const char* flag : {"--scene", "--mesh", "--style", "--shades", "--outline", "--width",
+                             "--height", "--hud", "--out", "--validate", "--device"}) {
+        EXPECT_NE(help.find(flag), std::string::npos) << flag;
+    }
+}
+
+TEST(RenderTool, EveryBuiltInMeshRenders) {
+    for (const char* mesh : {"sphere", "torus", "cube", "plane"}) {
+        const fs::path out = temp(std::string(mesh) + ".png");
+        std::string log;
+        ASSERT_EQ(run(std::string("--mesh ") + mesh + " --width 160 --height 90 --validate --out " +
+                          out.string(),
+                      &log),
+                  0)
+            << log;
+        const Image img = load(out);
+        ASSERT_EQ(img.width, 160);
+        std::size_t covered = 0;
+        for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+            covered += (img.rgba[i] != 255 || img.rgba[i + 1] != 255) ? 1 : 0;
+        }
+        EXPECT_GT(covered, 160u * 90u / 30u) << mesh;
+    }
+}
+
+} // namespace
