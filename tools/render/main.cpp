@@ -172,9 +172,9 @@ int main(int argc, char** argv) {
                  TOOL};
     auto* source = app.add_option_group("source");
     source->add_option("--scene", opt.scene, "glTF 2.0 scene (.gltf or .glb) to render");
-    source->add_option("--mesh", opt.mesh, "built-in mesh: sphere, torus, cube or plane "
+    source->add_option("--mesh", opt.mesh, "built-in mesh: sphere, torus, cube, plane, knot or cylinder "
                                            "(default torus)")
-        ->check(CLI::IsMember({"sphere", "torus", "cube", "plane"}));
+        ->check(CLI::IsMember({"sphere", "torus", "cube", "plane", "knot", "cylinder"}));
     source->require_option(0, 1);
     app.add_option("--style", opt.style, "shading style (plain)")->capture_default_str();
     app.add_option("--shades", opt.shades, "n_s, shades per channel for cel styles")

@@ -133,7 +133,93 @@ scene::MeshData make_plane(float half, int divisions) {
     return m;
 }
 
+scene::MeshData make_torus_knot(int p, int q, float tube, int segments, int sides) {
+    scene::MeshData m;
+    m.name = "knot";
+    m.has_uv = true;
+    auto curve = [&](float t) {
+        const float r = 0.6f + 0.3f * std::cos(static_cast<float>(q) * t);
+        return glm::vec3(r * std::cos(static_cast<float>(p) * t), 0.3f * std::sin(q * t),
+                         -r * std::sin(static_cast<float>(p) * t));
+    };
+    for (int i = 0; i <= segments; ++i) {
+        const float u = static_cast<float>(i) / static_cast<float>(segments);
+        const float t = u * glm::two_pi<float>();
+        const glm::vec3 c = curve(t);
+        const glm::vec3 tangent = glm::normalize(curve(t + 1e-3f) - curve(t - 1e-3f));
+        // A frame that does not twist much: project a fixed up vector.
+        glm::vec3 up(0.0f, 1.0f, 0.0f);
+        glm::vec3 side = glm::normalize(glm::cross(tangent, up));
+        up = glm::cross(side, tangent);
+        for (int j = 0; j <= sides; ++j) {
+            const float v = static_cast<float>(j) / static_cast<float>(sides);
+            const float a = v * glm::two_pi<float>();
+            const glm::vec3 n = side * std::cos(a) + up * std::sin(a);
+            m.vertices.push_back({c + n * tube, n, n, {u * 8.0f, v}});
+        }
+    }
+    const auto row = static_cast<std::uint32_t>(sides + 1);
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
+        for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(sides); ++j) {
+            const std::uint32_t a = i * row + j;
+            const std::uint32_t b = a + row;
+            m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+        }
+    }
+    compute_bounds(m);
+    return m;
+}
+
+scene::MeshData make_cylinder(float radius, float half_height, int segments) {
+    scene::MeshData m;
+    m.name = "cylinder";
+    m.has_uv = true;
+    // Side: split from the caps (hard edge); outline normals point away from the axis and the
+    // cap, equal for the copies of a rim vertex.
+    for (int i = 0; i <= segments; ++i) {
+        const float u = static_cast<float>(i) / static_cast<float>(segments);
+        const float a = u * glm::two_pi<float>();
+        const glm::vec3 n(std::cos(a), 0.0f, -std::sin(a));
+        for (float y : {-half_height, half_height}) {
+            const glm::vec3 outline = glm::normalize(n + glm::vec3(0.0f, y > 0 ? 1.0f : -1.0f, 0.0f));
+            m.vertices.push_back({n * radius + glm::vec3(0, y, 0), n, outline,
+                                  {u, y > 0 ? 0.0f : 1.0f}});
+        }
+    }
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
+        const std::uint32_t a = i * 2;
+        m.indices.insert(m.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+    }
+    for (float y : {-half_height, half_height}) {
+        const glm::vec3 n(0.0f, y > 0 ? 1.0f : -1.0f, 0.0f);
+        const auto centre = static_cast<std::uint32_t>(m.vertices.size());
+        m.vertices.push_back({{0, y, 0}, n, n, {0.5f, 0.5f}});
+        for (int i = 0; i <= segments; ++i) {
+            const float a = static_cast<float>(i) / static_cast<float>(segments) * glm::two_pi<float>();
+            const glm::vec3 r(std::cos(a), 0.0f, -std::sin(a));
+            m.vertices.push_back({r * radius + glm::vec3(0, y, 0), n, glm::normalize(r + n),
+                                  {0.5f + 0.5f * r.x, 0.5f + 0.5f * r.z}});
+        }
+        for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
+            const std::uint32_t a = centre + 1 + i;
+            if (y > 0) {
+                m.indices.insert(m.indices.end(), {centre, a, a + 1});
+            } else {
+                m.indices.insert(m.indices.end(), {centre, a + 1, a});
+            }
+        }
+    }
+    compute_bounds(m);
+    return m;
+}
+
 std::optional<scene::MeshData> make_named_mesh(std::string_view name) {
+    if (name == "knot") {
+        return make_torus_knot();
+    }
+    if (name == "cylinder") {
+        return make_cylinder();
+    }
     if (name == "sphere") {
         return make_sphere();
     }

@@ -19,7 +19,13 @@ scene::MeshData make_cube(float half = 1.0f);
 /// Plane in XZ facing +Y, subdivided `divisions` times per side.
 scene::MeshData make_plane(float half = 1.0f, int divisions = 1);
 
-/// A built-in mesh by name ("sphere", "torus", "cube", "plane").
+/// (p, q) torus knot: a tube of radius `tube` along the knot curve around a torus of radius 1.
+scene::MeshData make_torus_knot(int p = 2, int q = 3, float tube = 0.18f, int segments = 256,
+                                int sides = 24);
+/// Capped cylinder along Y from -half_height to +half_height.
+scene::MeshData make_cylinder(float radius = 0.5f, float half_height = 1.0f, int segments = 48);
+
+/// A built-in mesh by name ("sphere", "torus", "cube", "plane", "knot", "cylinder").
 std::optional<scene::MeshData> make_named_mesh(std::string_view name);
 
 /// Recomputes bounds_min/bounds_max from the vertices.
