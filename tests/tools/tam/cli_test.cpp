@@ -1,0 +1,118 @@
+// inkwell-tam end to end: flags, exit codes, output folder, summary line.
+#include <ink/tam/tam.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+// Runs the tool with stdout and stderr captured to files (stdout is not a terminal).
+ToolRun run(const std::string& args) {
+    // One folder per test: ctest runs the tests of this file in parallel.
+    const fs::path dir = fs::path(INK_BINARY_DIR) / "test-tam-cli" /
+                         ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir);
+    const std::string tool = std::string(INK_BINARY_DIR) + "/bin/inkwell-tam";
+    const std::string cmd =
+        tool + " " + args + " >" + (dir / "out.txt").string() + " 2>" + (dir / "err.txt").string();
+    ToolRun r;
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    auto slurp = [](const fs::path& p) {
+        std::string s;
+        if (FILE* f = std::fopen(p.c_str(), "rb")) {
+            std::array<char, 4096> buf{};
+            std::size_t n = 0;
+            while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+                s.append(buf.data(), n);
+            }
+            std::fclose(f);
+        }
+        return s;
+    };
+    r.out = slurp(dir / "out.txt");
+    r.err = slurp(dir / "err.txt");
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) {
+        n += c == '\n';
+    }
+    return n;
+}
+
+TEST(InkwellTamCli, HelpDocumentsEveryFlag) {
+    const ToolRun r = run("--help");
+    EXPECT_EQ(r.status, 0);
+    for (const char* flag :
+         {"--out", "--style", "--tones", "--levels", "--size", "--candidates", "--seed", "--order",
+          "hatch", "crosshatch", "stipple", "splotch", "forward", "reverse"}) {
+        EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+    }
+}
+
+TEST(InkwellTamCli, BadArgumentsPrintOneLineAndExitTwo) {
+    const fs::path out = fs::path(INK_BINARY_DIR) / "test-tam-cli" / "never";
+    const std::string o = " --out " + out.string();
+    const std::vector<std::string> cases = {
+        "--style watercolor" + o, "--tones x" + o,        "--size 300" + o,
+        "--levels 9" + o,         "--order sideways" + o, "--seed -1" + o,
+        "--candidates",           "--frobnicate",         ""};
+    for (const std::string& args : cases) {
+        const ToolRun r = run(args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind("inkwell-tam: ", 0), 0u) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(InkwellTamCli, WritesTheFolderAndOneSummaryLine) {
+    const fs::path out = fs::path(INK_BINARY_DIR) / "test-tam-cli" / "small";
+    fs::remove_all(out);
+    const ToolRun r =
+        run("--out " + out.string() +
+            " --style stipple --tones 3 --levels 2 --size 64 --candidates 50 --seed 9 "
+            "--order=reverse");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_EQ(r.out.find('\r'), std::string::npos) << "no progress bar when not a terminal";
+    EXPECT_NE(r.out.find("stipple reverse"), std::string::npos) << r.out;
+    auto tam = ink::tam::load_tam(out);
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    EXPECT_EQ(tam->params.style, ink::tam::Style::Stipple);
+    EXPECT_EQ(tam->params.order, ink::tam::Order::Reverse);
+    EXPECT_EQ(tam->params.seed, 9u);
+    EXPECT_TRUE(fs::exists(out / "tone0_32.png"));
+    EXPECT_TRUE(fs::exists(out / "tone2_64.png"));
+}
+
+TEST(InkwellTamCli, UnwritableOutputFailsWithOneLine) {
+    const fs::path blocker = fs::path(INK_BINARY_DIR) / "test-tam-cli" / "blocker-file";
+    fs::create_directories(blocker.parent_path());
+    std::FILE* f = std::fopen(blocker.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+    const ToolRun r =
+        run("--out " + (blocker / "sub").string() + " --size 32 --levels 1 --tones 1");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+} // namespace
