@@ -1,8 +1,12 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# ink_add_test(<name> SOURCES ... LIBS ... [LABELS unit|loader|gpu|window|tool ...] [TIMEOUT s])
-# One GoogleTest executable; each TEST becomes a ctest entry carrying the labels.
+# ink_add_test(<name> SOURCES ... LIBS ... [LABEL unit|loader|gpu|window|tool] [TIMEOUT s])
+# One GoogleTest executable; each TEST becomes a ctest entry carrying the label:
+#   unit   CPU only, fast          loader  reads the glTF corpora
+#   gpu    renders on lavapipe     window  opens a window (Xvfb)
+#   tool   runs a built executable end to end (GPU)
+# One label per executable: gtest_discover_tests cannot carry a list-valued property.
 function(ink_add_test name)
     cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
     if(NOT ARG_TIMEOUT)
@@ -17,9 +21,13 @@ function(ink_add_test name)
         INK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         INK_BINARY_DIR="${PROJECT_BINARY_DIR}")
     ink_target_warnings(${name})
+    list(LENGTH ARG_LABELS label_count)
+    if(NOT label_count EQUAL 1)
+        message(FATAL_ERROR "ink_add_test(${name}): exactly one label, got '${ARG_LABELS}'")
+    endif()
     gtest_discover_tests(${name}
         DISCOVERY_TIMEOUT 120
-        PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+        PROPERTIES LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT}
                    ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}")
 endfunction()
 

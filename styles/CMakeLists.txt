@@ -1,14 +1,31 @@
 # ink_styles: one folder per style, GLSL next to the C++ that describes its pipelines.
-# styles/common holds the shared GLSL (frame, colour, lighting) and its C++ reference.
+# styles/common holds the shared GLSL (frame, colour, lighting, HSL, quantizers) and its C++
+# reference.
+
+# ink_style_data: the GPU-free part of the styles (the colour-math reference the tests compare
+# GPU pixels with, and the preset loader), so CPU tests need no Vulkan.
+add_library(ink_style_data
+    common/color_math.cpp
+    style_preset.cpp)
+add_library(ink::style_data ALIAS ink_style_data)
+target_include_directories(ink_style_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ink_style_data
+    PUBLIC ink::core ink::scene glm::glm
+    PRIVATE nlohmann_json::nlohmann_json)
+ink_target_warnings(ink_style_data)
+
 add_library(ink_styles
     builtin.cpp
+    cel/cel_style.cpp
     plain/plain_style.cpp)
 add_library(ink::styles ALIAS ink_styles)
 target_include_directories(ink_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ink_styles PUBLIC ink::render)
+target_link_libraries(ink_styles PUBLIC ink::render ink::style_data)
 ink_target_warnings(ink_styles)
 ink_add_shaders(ink_style_shaders SOURCES
     plain/mesh.vert
-    plain/plain.frag)
+    plain/plain.frag
+    cel/cel.frag)
 add_dependencies(ink_styles ink_style_shaders)

@@ -1,6 +1,6 @@
 // sRGB transfer functions (IEC 61966-2-1). The cel quantizers act on display-referred
 // (sRGB-encoded) values, as the paper's engine did; lighting happens in linear space.
-// C++ reference: styles/common/color.hpp.
+// C++ reference: styles/common/color_math.hpp.
 #ifndef INK_COLOR_GLSL
 #define INK_COLOR_GLSL
 

@@ -1,7 +1,6 @@
+#include <ink/core/check.hpp>
 #include <ink/gpu/command_list.hpp>
 #include <ink/gpu/vulkan/device_impl.hpp>
-
-#include <ink/core/check.hpp>
 
 #include <cstring>
 
@@ -114,8 +113,9 @@ void CommandList::begin_pass(const PassDesc& pass) {
     info.pColorAttachments = colors;
     info.pDepthAttachment = has_depth ? &depth : nullptr;
     vkCmdBeginRendering(cmd, &info);
-    VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width),
-                        static_cast<float>(extent.height), 0.0f, 1.0f};
+    VkViewport viewport{
+        0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
+        0.0f, 1.0f};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     VkRect2D scissor{{0, 0}, {extent.width, extent.height}};
     vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -182,8 +182,8 @@ void CommandList::bind_index_buffer(BufferId buffer, IndexType type, std::uint64
                          type == IndexType::U16 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
 }
 
-void CommandList::draw(std::uint32_t vertices, std::uint32_t instances,
-                       std::uint32_t first_vertex, std::uint32_t first_instance) {
+void CommandList::draw(std::uint32_t vertices, std::uint32_t instances, std::uint32_t first_vertex,
+                       std::uint32_t first_instance) {
     vkCmdDraw(vk(m_cmd), vertices, instances, first_vertex, first_instance);
     ++m_stats.draws;
     m_stats.triangles += std::uint64_t{vertices / 3} * instances;

@@ -1,6 +1,5 @@
-#include <ink/gpu/vulkan/context.hpp>
-
 #include <ink/core/log.hpp>
+#include <ink/gpu/vulkan/context.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -26,8 +25,9 @@ bool has_layer(const char* name) {
     vkEnumerateInstanceLayerProperties(&count, nullptr);
     std::vector<VkLayerProperties> layers(count);
     vkEnumerateInstanceLayerProperties(&count, layers.data());
-    return std::any_of(layers.begin(), layers.end(),
-                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+        return std::strcmp(l.layerName, name) == 0;
+    });
 }
 
 bool has_instance_extension(const char* name) {
@@ -83,9 +83,10 @@ Context::~Context() {
     }
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT /*types*/,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user) {
     auto* self = static_cast<Context*>(user);
     const char* text = data != nullptr && data->pMessage != nullptr ? data->pMessage : "";
     if ((severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0) {

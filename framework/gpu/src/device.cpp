@@ -1,10 +1,9 @@
 // Device creation, resources and descriptor sets. Frames live in frames.cpp, pipelines in
 // pipelines.cpp, uploads in upload.cpp.
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/vulkan/device_impl.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/vulkan/device_impl.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -192,7 +191,8 @@ Device::~Device() {
     }
     d.buffers.for_each([&](BufferSlot& b) { d.destroy_now(b); });
     d.images.for_each([&](ImageSlot& i) { d.destroy_now(i); });
-    d.pipelines.for_each([&](PipelineSlot& p) { vkDestroyPipeline(d.device, p.pipeline, nullptr); });
+    d.pipelines.for_each(
+        [&](PipelineSlot& p) { vkDestroyPipeline(d.device, p.pipeline, nullptr); });
     d.samplers = {};
     d.shader_modules.clear();
     d.pipeline_cache.reset();
@@ -432,8 +432,8 @@ Result<SamplerId> Device::create_sampler(const SamplerDesc& desc) {
     vkGetPhysicalDeviceFeatures(d.context->physical(), &features);
     if (desc.max_anisotropy > 1.0f && features.samplerAnisotropy == VK_TRUE) {
         info.anisotropyEnable = VK_TRUE;
-        info.maxAnisotropy = std::min(desc.max_anisotropy,
-                                      d.context->properties().limits.maxSamplerAnisotropy);
+        info.maxAnisotropy =
+            std::min(desc.max_anisotropy, d.context->properties().limits.maxSamplerAnisotropy);
     }
     VkSampler sampler = VK_NULL_HANDLE;
     INK_VK_TRY(vkCreateSampler(d.device, &info, nullptr, &sampler));

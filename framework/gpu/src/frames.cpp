@@ -1,10 +1,9 @@
 // Frames in flight: each slot owns a command pool, a fence, a descriptor pool and a query
 // pool. begin_frame() waits only for the slot's previous frame (N-2), never for the device.
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/vulkan/device_impl.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/vulkan/device_impl.hpp>
 
 namespace ink::gpu {
 
@@ -30,10 +29,9 @@ Result<void> DeviceImpl::create_frames() {
         INK_VK_TRY(vkCreateFence(device, &fence, nullptr, &raw_fence));
         f.fence = OwnedFence(device, raw_fence);
 
-        const VkDescriptorPoolSize sizes[] = {
-            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 64},
-            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
-            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
+        const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 64},
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
+                                              {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
         VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         dp.maxSets = 256;
         dp.poolSizeCount = 3;
@@ -57,8 +55,9 @@ Result<void> DeviceImpl::create_frames() {
 void DeviceImpl::transition(VkCommandBuffer cmd, ImageSlot& img, const ImageState& to) const {
     const bool same_layout = img.state.layout == to.layout;
     const bool read_after_read =
-        same_layout && (img.state.access & ~(VK_ACCESS_2_SHADER_SAMPLED_READ_BIT |
-                                             VK_ACCESS_2_SHADER_READ_BIT)) == 0 &&
+        same_layout &&
+        (img.state.access & ~(VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT)) ==
+            0 &&
         (to.access & ~(VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT)) == 0;
     if (read_after_read && (img.state.stage & to.stage) == to.stage) {
         return;

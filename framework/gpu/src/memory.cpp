@@ -1,7 +1,6 @@
-#include <ink/gpu/vulkan/memory.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/gpu/vulkan/memory.hpp>
 
 #include <algorithm>
 
@@ -181,9 +180,9 @@ void DeviceAllocator::flush(const Allocation& allocation, std::uint64_t offset,
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
     range.memory = allocation.memory;
     const std::uint64_t begin = (allocation.offset + offset) & ~(m_atom - 1);
-    const std::uint64_t end = std::min(allocation.offset + allocation.size,
-                                       (allocation.offset + offset + size + m_atom - 1) &
-                                           ~(m_atom - 1));
+    const std::uint64_t end =
+        std::min(allocation.offset + allocation.size,
+                 (allocation.offset + offset + size + m_atom - 1) & ~(m_atom - 1));
     range.offset = begin;
     range.size = end - begin;
     INK_VK_CHECK(vkFlushMappedMemoryRanges(m_device, 1, &range));

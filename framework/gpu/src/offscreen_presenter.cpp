@@ -1,6 +1,5 @@
-#include <ink/gpu/presenter.hpp>
-
 #include <ink/core/check.hpp>
+#include <ink/gpu/presenter.hpp>
 
 namespace ink::gpu {
 
@@ -19,8 +18,7 @@ OffscreenPresenter::~OffscreenPresenter() {
 
 Result<void> OffscreenPresenter::create_image() {
     auto image = m_device.create_image({m_extent.width, m_extent.height, 1, 1, m_format,
-                                        IMAGE_COLOR_ATTACHMENT | IMAGE_TRANSFER_SRC |
-                                            IMAGE_SAMPLED,
+                                        IMAGE_COLOR_ATTACHMENT | IMAGE_TRANSFER_SRC | IMAGE_SAMPLED,
                                         "offscreen output"});
     if (!image) {
         return image.error();
@@ -43,10 +41,9 @@ Result<void> OffscreenPresenter::present() {
         m_readback_requested = false;
         if (m_readback.empty()) {
             for (std::uint32_t i = 0; i < FRAMES_IN_FLIGHT; ++i) {
-                auto b = m_device.create_buffer({std::uint64_t{m_extent.width} * m_extent.height *
-                                                     format_bytes(m_format),
-                                                 BUFFER_TRANSFER_DST, MemoryUsage::Readback,
-                                                 "offscreen readback"});
+                auto b = m_device.create_buffer(
+                    {std::uint64_t{m_extent.width} * m_extent.height * format_bytes(m_format),
+                     BUFFER_TRANSFER_DST, MemoryUsage::Readback, "offscreen readback"});
                 if (!b) {
                     return b.error();
                 }

@@ -1,11 +1,10 @@
 // Pipelines from PipelineDesc: one VkPipeline per distinct description, compiled through a
 // VkPipelineCache that is loaded from and saved to disk between runs.
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/vulkan/device_impl.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
 #include <ink/core/paths.hpp>
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/vulkan/device_impl.hpp>
 
 #include <cstdlib>
 #include <cstring>
@@ -227,7 +226,8 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{
@@ -258,9 +258,8 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
         const bool integer = desc.color_formats[i] == Format::R32Uint;
         if (desc.blend[i] != BlendMode::Opaque && !integer) {
             b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = desc.blend[i] == BlendMode::Alpha
-                                        ? VK_BLEND_FACTOR_SRC_ALPHA
-                                        : VK_BLEND_FACTOR_ONE;
+            b.srcColorBlendFactor =
+                desc.blend[i] == BlendMode::Alpha ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
             b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
             b.colorBlendOp = VK_BLEND_OP_ADD;
             b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
@@ -268,7 +267,8 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
             b.alphaBlendOp = VK_BLEND_OP_ADD;
         }
     }
-    VkPipelineColorBlendStateCreateInfo color{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    VkPipelineColorBlendStateCreateInfo color{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     color.attachmentCount = desc.color_count;
     color.pAttachments = blend;
     const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};

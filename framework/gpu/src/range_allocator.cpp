@@ -1,6 +1,5 @@
-#include <ink/gpu/range_allocator.hpp>
-
 #include <ink/core/check.hpp>
+#include <ink/gpu/range_allocator.hpp>
 
 namespace ink::gpu {
 
@@ -10,8 +9,7 @@ RangeAllocator::RangeAllocator(std::uint64_t capacity) : m_capacity(capacity) {
     }
 }
 
-std::optional<std::uint64_t> RangeAllocator::allocate(std::uint64_t size,
-                                                      std::uint64_t alignment) {
+std::optional<std::uint64_t> RangeAllocator::allocate(std::uint64_t size, std::uint64_t alignment) {
     INK_CHECK(alignment != 0 && (alignment & (alignment - 1)) == 0,
               "alignment must be a power of two");
     if (size == 0) {

@@ -18,9 +18,9 @@ HostImage read_buffer_image(Device& device, BufferId buffer, Extent extent, Form
 Result<HostImage> read_image(Device& device, ImageId image) {
     const Extent extent = device.image_extent(image);
     const Format format = device.image_format(image);
-    auto buffer = device.create_buffer(
-        {std::uint64_t{extent.width} * extent.height * format_bytes(format), BUFFER_TRANSFER_DST,
-         MemoryUsage::Readback, "readback"});
+    auto buffer =
+        device.create_buffer({std::uint64_t{extent.width} * extent.height * format_bytes(format),
+                              BUFFER_TRANSFER_DST, MemoryUsage::Readback, "readback"});
     if (!buffer) {
         return buffer.error();
     }

@@ -1,8 +1,7 @@
-#include <ink/gpu/presenter.hpp>
-#include <ink/gpu/vulkan/device_impl.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/gpu/presenter.hpp>
+#include <ink/gpu/vulkan/device_impl.hpp>
 
 #include <algorithm>
 
@@ -23,9 +22,8 @@ SwapchainPresenter::SwapchainPresenter(Device& device, FramebufferSizeFn size, b
     : m_device(device), m_size(std::move(size)), m_vsync(vsync),
       m_state(std::make_unique<State>()) {}
 
-Result<std::unique_ptr<SwapchainPresenter>> SwapchainPresenter::create(Device& device,
-                                                                       FramebufferSizeFn size,
-                                                                       bool vsync) {
+Result<std::unique_ptr<SwapchainPresenter>>
+SwapchainPresenter::create(Device& device, FramebufferSizeFn size, bool vsync) {
     DeviceImpl& d = device.impl();
     if (d.context->surface() == VK_NULL_HANDLE) {
         return error(ErrorKind::Internal, "SwapchainPresenter needs a Context with a surface");
@@ -150,8 +148,8 @@ Result<void> SwapchainPresenter::recreate() {
     std::vector<VkImage> raw(count);
     INK_VK_TRY(vkGetSwapchainImagesKHR(d.device, swapchain, &count, raw.data()));
     for (std::uint32_t i = 0; i < count; ++i) {
-        auto id = d.add_external_image(raw[i], chosen.format, extent,
-                                       "swapchain " + std::to_string(i));
+        auto id =
+            d.add_external_image(raw[i], chosen.format, extent, "swapchain " + std::to_string(i));
         if (!id) {
             return id.error();
         }

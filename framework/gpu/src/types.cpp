@@ -1,7 +1,6 @@
+#include <ink/core/hash.hpp>
 #include <ink/gpu/pipeline_desc.hpp>
 #include <ink/gpu/types.hpp>
-
-#include <ink/core/hash.hpp>
 
 #include <cstring>
 

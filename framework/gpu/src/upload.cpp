@@ -1,10 +1,9 @@
 // Load-time staging uploads: copies are batched into one command buffer and submitted by
 // flush_uploads(), which waits (setup time, never inside the frame loop).
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/vulkan/device_impl.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/gpu/device.hpp>
+#include <ink/gpu/vulkan/device_impl.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -41,8 +40,8 @@ Result<VkCommandBuffer> DeviceImpl::upload_commands() {
 namespace {
 
 Result<BufferSlot*> make_staging(Device& device, DeviceImpl& d, std::span<const std::byte> bytes) {
-    auto id = device.create_buffer(
-        {bytes.size(), BUFFER_TRANSFER_SRC, MemoryUsage::Upload, "staging"});
+    auto id =
+        device.create_buffer({bytes.size(), BUFFER_TRANSFER_SRC, MemoryUsage::Upload, "staging"});
     if (!id) {
         return id.error();
     }
@@ -94,9 +93,9 @@ Result<void> Device::write_buffer(BufferId buffer, std::span<const std::byte> by
 
 namespace {
 
-void subresource_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t mip,
-                         std::uint32_t layer, VkImageLayout from, VkImageLayout to,
-                         VkAccessFlags2 src_access, VkAccessFlags2 dst_access) {
+void subresource_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t mip, std::uint32_t layer,
+                         VkImageLayout from, VkImageLayout to, VkAccessFlags2 src_access,
+                         VkAccessFlags2 dst_access) {
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     b.srcAccessMask = src_access;
@@ -152,9 +151,9 @@ Result<void> Device::write_image(ImageId image, std::span<const std::byte> texel
                                 VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
             VkImageBlit blit{};
             blit.srcSubresource = {img->aspect, m - 1, layer, 1};
-            blit.srcOffsets[1] = {static_cast<std::int32_t>(std::max(1u, img->desc.width >> (m - 1))),
-                                  static_cast<std::int32_t>(std::max(1u, img->desc.height >> (m - 1))),
-                                  1};
+            blit.srcOffsets[1] = {
+                static_cast<std::int32_t>(std::max(1u, img->desc.width >> (m - 1))),
+                static_cast<std::int32_t>(std::max(1u, img->desc.height >> (m - 1))), 1};
             blit.dstSubresource = {img->aspect, m, layer, 1};
             blit.dstOffsets[1] = {static_cast<std::int32_t>(std::max(1u, img->desc.width >> m)),
                                   static_cast<std::int32_t>(std::max(1u, img->desc.height >> m)),
@@ -163,12 +162,11 @@ Result<void> Device::write_image(ImageId image, std::span<const std::byte> texel
                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
             subresource_barrier(*cmd, img->image, m - 1, layer,
                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_2_TRANSFER_READ_BIT,
+                                VK_ACCESS_2_TRANSFER_WRITE_BIT);
         }
     }
-    if (std::find(d.upload_images.begin(), d.upload_images.end(), image) ==
-        d.upload_images.end()) {
+    if (std::find(d.upload_images.begin(), d.upload_images.end(), image) == d.upload_images.end()) {
         d.upload_images.push_back(image);
     }
     return {};
@@ -180,7 +178,8 @@ Result<void> Device::flush_uploads() {
         return {};
     }
     for (ImageId id : d.upload_images) {
-        if (ImageSlot* img = d.images.get(id); img != nullptr && (img->desc.usage & IMAGE_SAMPLED)) {
+        if (ImageSlot* img = d.images.get(id);
+            img != nullptr && (img->desc.usage & IMAGE_SAMPLED)) {
             d.transition(d.upload_cmd, *img,
                          {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

@@ -1,6 +1,5 @@
-#include <ink/platform/window.hpp>
-
 #include <ink/core/log.hpp>
+#include <ink/platform/window.hpp>
 
 #include <GLFW/glfw3.h>
 
@@ -19,11 +18,11 @@ void on_error(int code, const char* text) {
 }
 
 constexpr int KEY_CODES[static_cast<std::size_t>(Key::Count)] = {
-    GLFW_KEY_W,      GLFW_KEY_A,          GLFW_KEY_S,      GLFW_KEY_D,     GLFW_KEY_Q,
-    GLFW_KEY_E,      GLFW_KEY_SPACE,      GLFW_KEY_LEFT_SHIFT, GLFW_KEY_ESCAPE, GLFW_KEY_F1,
-    GLFW_KEY_F2,     GLFW_KEY_F3,         GLFW_KEY_TAB,    GLFW_KEY_UP,    GLFW_KEY_DOWN,
-    GLFW_KEY_LEFT,   GLFW_KEY_RIGHT,      GLFW_KEY_1,      GLFW_KEY_2,     GLFW_KEY_3,
-    GLFW_KEY_4,      GLFW_KEY_5,          GLFW_KEY_6,      GLFW_KEY_7,     GLFW_KEY_8,
+    GLFW_KEY_W,    GLFW_KEY_A,     GLFW_KEY_S,          GLFW_KEY_D,      GLFW_KEY_Q,
+    GLFW_KEY_E,    GLFW_KEY_SPACE, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_ESCAPE, GLFW_KEY_F1,
+    GLFW_KEY_F2,   GLFW_KEY_F3,    GLFW_KEY_TAB,        GLFW_KEY_UP,     GLFW_KEY_DOWN,
+    GLFW_KEY_LEFT, GLFW_KEY_RIGHT, GLFW_KEY_1,          GLFW_KEY_2,      GLFW_KEY_3,
+    GLFW_KEY_4,    GLFW_KEY_5,     GLFW_KEY_6,          GLFW_KEY_7,      GLFW_KEY_8,
     GLFW_KEY_9};
 
 GLFWwindow* glfw(void* w) {
@@ -151,7 +150,8 @@ void Window::set_title(const std::string& title) {
 }
 
 void Window::capture_mouse(bool capture) {
-    glfwSetInputMode(glfw(m_window), GLFW_CURSOR, capture ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+    glfwSetInputMode(glfw(m_window), GLFW_CURSOR,
+                     capture ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
     m_input.mouse_captured = capture;
     m_have_cursor = false;
 }

@@ -67,7 +67,8 @@ scene::MeshData make_torus(float major, float minor, int major_segments, int min
         for (int j = 0; j <= minor_segments; ++j) {
             const float v = static_cast<float>(j) / static_cast<float>(minor_segments);
             const float theta = v * glm::two_pi<float>();
-            const glm::vec3 n = out * std::cos(theta) + glm::vec3(0.0f, 1.0f, 0.0f) * std::sin(theta);
+            const glm::vec3 n =
+                out * std::cos(theta) + glm::vec3(0.0f, 1.0f, 0.0f) * std::sin(theta);
             m.vertices.push_back({centre + n * minor, n, n, {u * 4.0f, v}});
         }
     }
@@ -90,9 +91,9 @@ scene::MeshData make_cube(float half) {
     struct Face {
         glm::vec3 n, u, v;
     };
-    const Face faces[6] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                           {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                           {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+    const Face faces[6] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                           {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                           {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
     for (const Face& f : faces) {
         const auto base = static_cast<std::uint32_t>(m.vertices.size());
         const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
@@ -181,9 +182,10 @@ scene::MeshData make_cylinder(float radius, float half_height, int segments) {
         const float a = u * glm::two_pi<float>();
         const glm::vec3 n(std::cos(a), 0.0f, -std::sin(a));
         for (float y : {-half_height, half_height}) {
-            const glm::vec3 outline = glm::normalize(n + glm::vec3(0.0f, y > 0 ? 1.0f : -1.0f, 0.0f));
-            m.vertices.push_back({n * radius + glm::vec3(0, y, 0), n, outline,
-                                  {u, y > 0 ? 0.0f : 1.0f}});
+            const glm::vec3 outline =
+                glm::normalize(n + glm::vec3(0.0f, y > 0 ? 1.0f : -1.0f, 0.0f));
+            m.vertices.push_back(
+                {n * radius + glm::vec3(0, y, 0), n, outline, {u, y > 0 ? 0.0f : 1.0f}});
         }
     }
     for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
@@ -195,9 +197,12 @@ scene::MeshData make_cylinder(float radius, float half_height, int segments) {
         const auto centre = static_cast<std::uint32_t>(m.vertices.size());
         m.vertices.push_back({{0, y, 0}, n, n, {0.5f, 0.5f}});
         for (int i = 0; i <= segments; ++i) {
-            const float a = static_cast<float>(i) / static_cast<float>(segments) * glm::two_pi<float>();
+            const float a =
+                static_cast<float>(i) / static_cast<float>(segments) * glm::two_pi<float>();
             const glm::vec3 r(std::cos(a), 0.0f, -std::sin(a));
-            m.vertices.push_back({r * radius + glm::vec3(0, y, 0), n, glm::normalize(r + n),
+            m.vertices.push_back({r * radius + glm::vec3(0, y, 0),
+                                  n,
+                                  glm::normalize(r + n),
                                   {0.5f + 0.5f * r.x, 0.5f + 0.5f * r.z}});
         }
         for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(segments); ++i) {
@@ -213,24 +218,28 @@ scene::MeshData make_cylinder(float radius, float half_height, int segments) {
     return m;
 }
 
-std::optional<scene::MeshData> make_named_mesh(std::string_view name) {
-    if (name == "knot") {
-        return make_torus_knot();
-    }
-    if (name == "cylinder") {
-        return make_cylinder();
-    }
+std::optional<scene::MeshData> make_named_mesh(std::string_view name, float detail) {
+    detail = std::clamp(detail, 0.1f, 16.0f);
+    auto n = [detail](int base) {
+        return std::max(3, static_cast<int>(std::lround(base * detail)));
+    };
     if (name == "sphere") {
-        return make_sphere();
+        return make_sphere(1.0f, n(64), n(32));
     }
     if (name == "torus") {
-        return make_torus();
+        return make_torus(1.0f, 0.4f, n(96), n(48));
     }
     if (name == "cube") {
         return make_cube();
     }
     if (name == "plane") {
-        return make_plane(1.0f, 8);
+        return make_plane(1.0f, n(8));
+    }
+    if (name == "knot") {
+        return make_torus_knot(2, 3, 0.18f, n(256), n(24));
+    }
+    if (name == "cylinder") {
+        return make_cylinder(0.5f, 1.0f, n(48));
     }
     return std::nullopt;
 }

@@ -1,7 +1,6 @@
-#include <ink/render/renderer.hpp>
-
 #include <ink/core/check.hpp>
 #include <ink/core/log.hpp>
+#include <ink/render/renderer.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -31,7 +30,10 @@ gpu::SamplerDesc to_sampler(const scene::SamplerData& s) {
     d.mip = s.mipmaps ? gpu::SamplerDesc::Filter::Linear : gpu::SamplerDesc::Filter::Nearest;
     d.wrap_u = wrap(s.wrap_u);
     d.wrap_v = wrap(s.wrap_v);
-    d.max_anisotropy = 4.0f;
+    // Anisotropic filtering blends neighbouring texels, which a Nearest sampler must not do.
+    const bool linear =
+        s.min == scene::SamplerData::Filter::Linear && s.mag == scene::SamplerData::Filter::Linear;
+    d.max_anisotropy = linear ? 4.0f : 1.0f;
     return d;
 }
 
@@ -41,11 +43,10 @@ Renderer::Renderer(gpu::Device& device, StyleLibrary& styles) : m_device(device)
     auto material = add_material(scene::MaterialData{});
     INK_CHECK(material.ok(), "cannot create the default material");
     m_default_material = *material;
-    auto sampler = m_device.create_sampler({gpu::SamplerDesc::Filter::Nearest,
-                                            gpu::SamplerDesc::Filter::Nearest,
-                                            gpu::SamplerDesc::Filter::Nearest,
-                                            gpu::SamplerDesc::Wrap::ClampToEdge,
-                                            gpu::SamplerDesc::Wrap::ClampToEdge, 1.0f});
+    auto sampler = m_device.create_sampler(
+        {gpu::SamplerDesc::Filter::Nearest, gpu::SamplerDesc::Filter::Nearest,
+         gpu::SamplerDesc::Filter::Nearest, gpu::SamplerDesc::Wrap::ClampToEdge,
+         gpu::SamplerDesc::Wrap::ClampToEdge, 1.0f});
     INK_CHECK(sampler.ok(), "cannot create the point sampler");
     m_point_sampler = *sampler;
     m_pass_timestamps.fill(UINT32_MAX);
@@ -120,8 +121,7 @@ Result<TextureHandle> Renderer::add_texture(const scene::ImageData& image, bool 
     if (!id) {
         return id.error();
     }
-    INK_TRY(m_device.write_image(*id, std::as_bytes(std::span(image.rgba)), 0, 0,
-                                 sampler.mipmaps));
+    INK_TRY(m_device.write_image(*id, std::as_bytes(std::span(image.rgba)), 0, 0, sampler.mipmaps));
     auto s = m_device.create_sampler(to_sampler(sampler));
     if (!s) {
         return s.error();
@@ -183,8 +183,7 @@ Result<void> Renderer::ensure_targets(gpu::Extent extent) {
     auto color = make(f.color, color_usage, "scene colour");
     auto normal = make(f.normal, color_usage, "scene normal");
     auto id = make(f.id, color_usage, "scene id");
-    auto depth =
-        make(f.depth, gpu::IMAGE_DEPTH_ATTACHMENT | gpu::IMAGE_SAMPLED, "scene depth");
+    auto depth = make(f.depth, gpu::IMAGE_DEPTH_ATTACHMENT | gpu::IMAGE_SAMPLED, "scene depth");
     if (!color || !normal || !id || !depth) {
         return error(ErrorKind::Gpu, "cannot create the scene render targets");
     }
@@ -209,13 +208,21 @@ Result<void> Renderer::ensure_object_capacity(FrameBuffers& frame, std::size_t c
         m_device.destroy(frame.objects);
     }
     const std::uint64_t capacity = std::max<std::uint64_t>(64, count + count / 2);
-    auto sb = m_device.create_buffer({capacity * sizeof(ObjectData), gpu::BUFFER_STORAGE,
-                                      gpu::MemoryUsage::Upload, "objects"});
+    auto sb = m_device.create_buffer(
+        {capacity * sizeof(ObjectData), gpu::BUFFER_STORAGE, gpu::MemoryUsage::Upload, "objects"});
     if (!sb) {
         return sb.error();
     }
     frame.objects = *sb;
     frame.object_capacity = capacity;
+    return {};
+}
+
+Result<void> Renderer::prepare(gpu::Format output) {
+    auto composite = composite_pipeline(output);
+    if (!composite) {
+        return composite.error();
+    }
     return {};
 }
 
@@ -244,8 +251,7 @@ Result<gpu::PipelineId> Renderer::composite_pipeline(gpu::Format output) {
     return *id;
 }
 
-Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input,
-                              gpu::ImageId output) {
+Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input, gpu::ImageId output) {
     INK_CHECK(input.draws != nullptr, "FrameInput without a draw list");
     const gpu::Extent extent = m_device.image_extent(output);
     INK_TRY(ensure_targets(extent));
@@ -258,7 +264,8 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input,
     u.view_proj = input.view.proj * input.view.view;
     u.camera_pos = glm::vec4(input.view.position, 1.0f);
     u.viewport = {static_cast<float>(extent.width), static_cast<float>(extent.height),
-                  1.0f / static_cast<float>(extent.width), 1.0f / static_cast<float>(extent.height)};
+                  1.0f / static_cast<float>(extent.width),
+                  1.0f / static_cast<float>(extent.height)};
     const auto light_count = std::min<std::size_t>(input.lights.size(), MAX_LIGHTS);
     u.params = {input.time, input.shininess, static_cast<float>(light_count), 0.0f};
     std::copy_n(input.lights.begin(), light_count, u.lights);
@@ -279,6 +286,7 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input,
     scene.colors[2] = {m_targets.id, gpu::LoadOp::Clear};
     scene.color_count = 3;
     scene.depth = {m_targets.depth, gpu::LoadOp::Clear};
+    const gpu::CommandStats before = cmd.stats();
     cmd.begin_pass(scene);
     const gpu::SetWrite frame_writes[] = {
         gpu::SetWrite::of_buffer(0, frame.uniforms, 0, sizeof(FrameUniforms)),
@@ -306,8 +314,12 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input,
         cmd.draw_indexed(m.index_count, 1, 0, 0, item.object);
     }
     cmd.end_pass();
-    const std::uint32_t scene_end = cmd.write_timestamp();
-    (void)scene_end;
+    const gpu::CommandStats& after = cmd.stats();
+    m_scene_stats.draws = after.draws - before.draws;
+    m_scene_stats.pipeline_binds = after.pipeline_binds - before.pipeline_binds;
+    m_scene_stats.descriptor_binds = after.descriptor_binds - before.descriptor_binds;
+    m_scene_stats.triangles = after.triangles - before.triangles;
+    cmd.write_timestamp();
 
     // Composite into the output (swapchain image or offscreen target).
     m_pass_timestamps[1] = cmd.write_timestamp();

@@ -1,6 +1,5 @@
-#include <ink/render/style_library.hpp>
-
 #include <ink/core/log.hpp>
+#include <ink/render/style_library.hpp>
 
 namespace ink::render {
 
@@ -61,11 +60,20 @@ Result<gpu::PipelineId> StyleLibrary::pipeline(gpu::Device& device, const Pipeli
                      "no style registered for shading model " + std::to_string(key.model));
     }
     if (m_frozen) {
-        // Never compile inside the frame: draw with plain until the scene is reloaded.
+        // Never compile inside the frame: draw with the nearest prewarmed pipeline - the same
+        // style with its default shades/bands, else plain - until the scene is prepared again.
         if (!m_warned) {
-            log::warn("render", "pipeline for style '{}' was not prewarmed; drawing with plain",
-                      program->name());
+            log::warn("render",
+                      "pipeline for style '{}' (shades {}, bands {}) was not prewarmed; "
+                      "drawing with the nearest prewarmed one",
+                      program->name(), key.shades, key.bands);
             m_warned = true;
+        }
+        PipelineKey near = key;
+        near.shades = key.shades != 0 ? static_cast<std::uint8_t>(scene::DEFAULT_SHADES) : 0;
+        near.bands = key.bands != 0 ? static_cast<std::uint8_t>(scene::DEFAULT_BANDS) : 0;
+        if (auto it = m_pipelines.find(near); it != m_pipelines.end()) {
+            return it->second;
         }
         PipelineKey fallback = key;
         fallback.model = static_cast<std::uint8_t>(scene::ShadingModel::Plain);

@@ -13,10 +13,9 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <memory>
+#include <sys/resource.h>
 
 namespace {
 
@@ -62,7 +61,8 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
         for (int x = 0; x < 5; ++x) {
             const bool is_sphere = (x + z) % 2 == 0;
             render::ObjectData obj;
-            obj.model = glm::translate(glm::mat4(1.0f), glm::vec3((x - 2) * 2.2f, 0.0f, (z - 2) * 2.2f));
+            obj.model =
+                glm::translate(glm::mat4(1.0f), glm::vec3((x - 2) * 2.2f, 0.0f, (z - 2) * 2.2f));
             obj.normal_matrix = glm::inverseTranspose(obj.model);
             obj.base_color = glm::vec4(0.3f + 0.15f * x, 0.5f, 0.9f - 0.15f * z, 1.0f);
             obj.ids = {static_cast<std::uint32_t>(z * 5 + x + 1), 0u, 0u, 0u};
@@ -88,7 +88,8 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
         return nullptr;
     }
     s->styles->freeze();
-    s->presenter = std::make_unique<gpu::OffscreenPresenter>(*s->device, gpu::Extent{width, height});
+    s->presenter =
+        std::make_unique<gpu::OffscreenPresenter>(*s->device, gpu::Extent{width, height});
     return s;
 }
 

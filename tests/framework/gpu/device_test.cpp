@@ -53,9 +53,9 @@ TEST_F(Device, SubAllocatesManyBuffersFromFewBlocks) {
     const auto before = d.allocator->stats();
     std::vector<BufferId> ids;
     for (int i = 0; i < 200; ++i) {
-        auto b = device().create_buffer({std::uint64_t(1000 + i * 37),
-                                         BUFFER_VERTEX | BUFFER_STORAGE, MemoryUsage::GpuOnly,
-                                         "b"});
+        auto b =
+            device().create_buffer({std::uint64_t(1000 + i * 37), BUFFER_VERTEX | BUFFER_STORAGE,
+                                    MemoryUsage::GpuOnly, "b"});
         ASSERT_TRUE(b);
         ids.push_back(*b);
     }

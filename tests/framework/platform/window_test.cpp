@@ -14,9 +14,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <thread>
-
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -71,7 +70,10 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
         ASSERT_TRUE(device) << device.error().message;
         platform::Window& win = **window;
         auto presenter = gpu::SwapchainPresenter::create(
-            **device, [&] { return gpu::Extent{win.framebuffer_width(), win.framebuffer_height()}; },
+            **device,
+            [&] {
+                return gpu::Extent{win.framebuffer_width(), win.framebuffer_height()};
+            },
             true);
         ASSERT_TRUE(presenter) << presenter.error().message;
 
@@ -122,9 +124,9 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
             render::FrameInput input;
             input.draws = &draws;
             input.lights = std::span(&light, 1);
-            input.view = render::frame_bounds(mesh.bounds_min, mesh.bounds_max,
-                                              static_cast<float>(e.width) /
-                                                  static_cast<float>(e.height));
+            input.view =
+                render::frame_bounds(mesh.bounds_min, mesh.bounds_max,
+                                     static_cast<float>(e.width) / static_cast<float>(e.height));
             ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
             auto presented = (*presenter)->present();
             ASSERT_TRUE(presented) << presented.error().message;

@@ -1,6 +1,5 @@
 // End-to-end tests of inkwell-render: the binary as a user runs it, the PNG as a user sees it.
 #include <OpenImageIO/imageio.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -17,7 +17,11 @@ namespace fs = std::filesystem;
 const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-render";
 
 int run(const std::string& args, std::string* output = nullptr) {
-    const fs::path log = fs::temp_directory_path() / "inkwell-render-test.log";
+    // One log per call: ctest runs the tests of this file in parallel processes.
+    static int calls = 0;
+    const fs::path log =
+        fs::temp_directory_path() / ("inkwell-render-test-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(++calls) + ".log");
     const std::string cmd = TOOL.string() + " " + args + " >" + log.string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     if (output != nullptr) {
@@ -32,6 +36,7 @@ int run(const std::string& args, std::string* output = nullptr) {
         }
         *output = text;
     }
+    fs::remove(log);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -61,7 +66,8 @@ Image load(const fs::path& path) {
 }
 
 fs::path temp(const std::string& name) {
-    return fs::temp_directory_path() / ("inkwell-render-test-" + name);
+    return fs::temp_directory_path() /
+           ("inkwell-render-test-" + std::to_string(::getpid()) + "-" + name);
 }
 
 TEST(RenderTool, TorusIsLitFromTheLightsSideOnAWhiteBackground) {

@@ -2,9 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
-
 #include <system_error>
+#include <unistd.h>
 #include <vector>
 
 namespace ink::tools {
@@ -13,8 +12,8 @@ Result<void> check_writable(const std::filesystem::path& path) {
     std::error_code ec;
     const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     if (!std::filesystem::is_directory(dir, ec)) {
-        return error(ErrorKind::InvalidInput, path.string() + ": folder " + dir.string() +
-                                                  " does not exist");
+        return error(ErrorKind::InvalidInput,
+                     path.string() + ": folder " + dir.string() + " does not exist");
     }
     if (::access(dir.c_str(), W_OK) != 0) {
         return error(ErrorKind::InvalidInput, path.string() + ": folder is not writable");
@@ -38,7 +37,8 @@ Result<void> write_image_file(const std::filesystem::path& path, const gpu::Host
         }
     }
     // Same extension on the temporary name, so OpenImageIO picks the same writer.
-    auto tmp = path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
+    auto tmp =
+        path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
     auto out = OIIO::ImageOutput::create(path.string());
     if (!out) {
         return error(ErrorKind::InvalidInput,

@@ -20,7 +20,7 @@ struct Attachment {
     ImageId image;
     LoadOp load = LoadOp::Clear;
     std::array<float, 4> clear_color{0.0f, 0.0f, 0.0f, 1.0f}; ///< float formats
-    std::array<std::uint32_t, 4> clear_uint{0, 0, 0, 0};       ///< integer formats
+    std::array<std::uint32_t, 4> clear_uint{0, 0, 0, 0};      ///< integer formats
     float clear_depth = 1.0f;
 };
 
@@ -29,19 +29,19 @@ struct PassDesc {
     const char* name = "pass";
     std::array<Attachment, 4> colors{};
     std::uint32_t color_count = 0;
-    Attachment depth{};    ///< unused when depth.image is invalid
-    bool depth_read_only = false; ///< depth tested but not written (and may also be sampled)
+    Attachment depth{};             ///< unused when depth.image is invalid
+    bool depth_read_only = false;   ///< depth tested but not written (and may also be sampled)
     std::span<const ImageId> reads; ///< images the pass samples
-    Extent extent;         ///< render area; 0 means the first attachment's size
+    Extent extent;                  ///< render area; 0 means the first attachment's size
 };
 
 /// One write into a descriptor set binding.
 struct SetWrite {
     std::uint32_t binding = 0;
-    BufferId buffer;              ///< uniform or storage buffer
+    BufferId buffer; ///< uniform or storage buffer
     std::uint64_t offset = 0;
-    std::uint64_t range = 0;      ///< 0: the whole buffer
-    ImageId image;                ///< combined image sampler
+    std::uint64_t range = 0; ///< 0: the whole buffer
+    ImageId image;           ///< combined image sampler
     SamplerId sampler;
 
     /// A uniform or storage buffer binding (range 0: the whole buffer).

@@ -22,8 +22,8 @@ struct DeviceImpl;
 
 /// How to create a Device.
 struct DeviceOptions {
-    bool validation = false;   ///< Khronos validation layer + messenger (INK_VALIDATION=1 forces)
-    std::string device;        ///< "", "cpu"/"lavapipe", "gpu" or a name substring (INK_DEVICE)
+    bool validation = false; ///< Khronos validation layer + messenger (INK_VALIDATION=1 forces)
+    std::string device;      ///< "", "cpu"/"lavapipe", "gpu" or a name substring (INK_DEVICE)
     /// On-disk VkPipelineCache; empty: $XDG_CACHE_HOME/inkwell (or ~/.cache/inkwell). "none"
     /// disables it.
     std::filesystem::path pipeline_cache;
@@ -42,8 +42,8 @@ struct DeviceInfo {
 
 /// Timestamps of a completed frame (read without stalling, two frames after it was recorded).
 struct CompletedTimestamps {
-    std::uint64_t serial = 0;           ///< frame serial the ticks belong to
-    std::vector<std::uint64_t> ticks;   ///< in write_timestamp() order; raw device ticks
+    std::uint64_t serial = 0;         ///< frame serial the ticks belong to
+    std::vector<std::uint64_t> ticks; ///< in write_timestamp() order; raw device ticks
 };
 
 /// Frames recorded at once on the CPU while the GPU works on earlier ones.

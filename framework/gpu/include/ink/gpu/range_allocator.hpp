@@ -39,8 +39,8 @@ class RangeAllocator {
 
     std::uint64_t m_capacity;
     std::uint64_t m_used = 0;
-    std::map<std::uint64_t, std::uint64_t> m_free;  ///< begin -> size, never adjacent
-    std::map<std::uint64_t, Live> m_allocated;      ///< aligned offset -> padded range
+    std::map<std::uint64_t, std::uint64_t> m_free; ///< begin -> size, never adjacent
+    std::map<std::uint64_t, Live> m_allocated;     ///< aligned offset -> padded range
 };
 
 } // namespace ink::gpu

@@ -36,7 +36,9 @@ enum class Format : std::uint8_t {
 /// Bytes per texel of a format (0 for Undefined).
 std::uint32_t format_bytes(Format format);
 /// Whether a format is a depth format.
-constexpr bool is_depth(Format format) { return format == Format::D32Float; }
+constexpr bool is_depth(Format format) {
+    return format == Format::D32Float;
+}
 /// A short name ("rgba8", "d32", ...) for logs and reports.
 const char* format_name(Format format);
 

@@ -10,8 +10,32 @@ namespace ink::platform {
 
 /// Keys the framework and the sample game use.
 enum class Key : std::uint8_t {
-    W, A, S, D, Q, E, Space, LeftShift, Escape, F1, F2, F3, Tab, Up, Down, Left, Right,
-    Num1, Num2, Num3, Num4, Num5, Num6, Num7, Num8, Num9,
+    W,
+    A,
+    S,
+    D,
+    Q,
+    E,
+    Space,
+    LeftShift,
+    Escape,
+    F1,
+    F2,
+    F3,
+    Tab,
+    Up,
+    Down,
+    Left,
+    Right,
+    Num1,
+    Num2,
+    Num3,
+    Num4,
+    Num5,
+    Num6,
+    Num7,
+    Num8,
+    Num9,
     Count
 };
 

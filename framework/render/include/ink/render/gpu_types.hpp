@@ -36,13 +36,13 @@ struct ObjectData {
     glm::mat4 model{1.0f};
     glm::mat4 normal_matrix{1.0f};
     glm::vec4 base_color{1.0f};
-    glm::vec4 emissive{0.0f};   ///< w = 1 for unlit
-    glm::vec4 style{0.0f};      ///< shades, dark floor, bands, hatch scale
+    glm::vec4 emissive{0.0f}; ///< w = 1 for unlit
+    glm::vec4 style{0.0f};    ///< shades, dark floor, bands, hatch scale
     glm::vec4 thresholds{0.0f};
     glm::vec4 band_colors[4]{};
-    glm::vec4 outline{0.0f};    ///< rgb colour, w width
+    glm::vec4 outline{0.0f}; ///< rgb colour, w width
     glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
-    glm::uvec4 ids{0u};         ///< object id, flags (bit0 texture, bit1 uv)
+    glm::uvec4 ids{0u}; ///< object id, flags (bit0 texture, bit1 uv)
 };
 static_assert(sizeof(ObjectData) == 2 * 64 + 11 * 16);
 

@@ -25,11 +25,11 @@ enum PipelineFlags : std::uint8_t {
 
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.
 struct PipelineKey {
-    std::uint8_t model = 0;  ///< scene::ShadingModel
-    std::uint8_t pass = 0;   ///< PassKind
-    std::uint8_t shades = 0; ///< n_s (styles that quantize), else 0
-    std::uint8_t bands = 0;  ///< cel-bands band count, else 0
-    std::uint8_t flags = 0;  ///< PipelineFlags
+    std::uint8_t model = 0;   ///< scene::ShadingModel
+    std::uint8_t pass = 0;    ///< PassKind
+    std::uint8_t shades = 0;  ///< n_s (styles that quantize), else 0
+    std::uint8_t bands = 0;   ///< cel-bands band count, else 0
+    std::uint8_t flags = 0;   ///< PipelineFlags
     std::uint8_t variant = 0; ///< style-specific variant bits (e.g. hatch mode, UV source)
     std::uint8_t targets = 0; ///< target layout id (0: the standard scene targets)
     std::uint8_t reserved = 0;
@@ -52,7 +52,9 @@ static_assert(std::has_unique_object_representations_v<PipelineKey>);
 
 /// Hash functor for unordered containers.
 struct PipelineKeyHash {
-    std::size_t operator()(const PipelineKey& k) const { return std::hash<std::uint64_t>{}(k.bits()); }
+    std::size_t operator()(const PipelineKey& k) const {
+        return std::hash<std::uint64_t>{}(k.bits());
+    }
 };
 
 } // namespace ink::render

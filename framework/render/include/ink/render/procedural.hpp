@@ -25,8 +25,9 @@ scene::MeshData make_torus_knot(int p = 2, int q = 3, float tube = 0.18f, int se
 /// Capped cylinder along Y from -half_height to +half_height.
 scene::MeshData make_cylinder(float radius = 0.5f, float half_height = 1.0f, int segments = 48);
 
-/// A built-in mesh by name ("sphere", "torus", "cube", "plane", "knot", "cylinder").
-std::optional<scene::MeshData> make_named_mesh(std::string_view name);
+/// A built-in mesh by name ("sphere", "torus", "cube", "plane", "knot", "cylinder"); `detail`
+/// multiplies the tessellation (1 = the defaults above; the cube ignores it).
+std::optional<scene::MeshData> make_named_mesh(std::string_view name, float detail = 1.0f);
 
 /// Recomputes bounds_min/bounds_max from the vertices.
 void compute_bounds(scene::MeshData& mesh);

@@ -88,11 +88,18 @@ class Renderer {
     /// The default white material.
     [[nodiscard]] MaterialHandle default_material() const { return m_default_material; }
 
+    /// Creates the pipelines the renderer's own passes need for an output format (composite),
+    /// so the first frame compiles nothing. Call at load with the presenter's format.
+    Result<void> prepare(gpu::Format output);
+
     /// Records the frame into `cmd`, drawing into `output` (its size sets the target size).
     Result<void> record(gpu::CommandList& cmd, const FrameInput& input, gpu::ImageId output);
     /// Draws after the composite into the output (HUD); empty to draw nothing.
     void set_overlay(OverlayFn overlay) { m_overlay = std::move(overlay); }
 
+    /// Counters of the last frame's scene pass alone (draws of objects, pipeline binds of
+    /// styles), without the composite and HUD passes.
+    [[nodiscard]] const gpu::CommandStats& scene_stats() const { return m_scene_stats; }
     /// Scene targets of the last frame (tests read the id and normal targets).
     [[nodiscard]] const SceneTargetImages& targets() const { return m_targets; }
     [[nodiscard]] StyleLibrary& styles() { return m_styles; }
@@ -126,6 +133,7 @@ class Renderer {
     std::vector<std::pair<gpu::Format, gpu::PipelineId>> m_composite;
     std::array<std::uint32_t, PASS_NAMES.size()> m_pass_timestamps{};
     OverlayFn m_overlay;
+    gpu::CommandStats m_scene_stats;
 };
 
 } // namespace ink::render

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -17,9 +19,9 @@ namespace ink::render {
 
 /// Attachment formats of the scene pass (every shading model writes all of them).
 struct SceneTargets {
-    gpu::Format color = gpu::Format::RGBA8Unorm;  ///< display-referred colour
+    gpu::Format color = gpu::Format::RGBA8Unorm;   ///< display-referred colour
     gpu::Format normal = gpu::Format::RGBA16Float; ///< view-space normal + view depth
-    gpu::Format id = gpu::Format::R32Uint;        ///< object id
+    gpu::Format id = gpu::Format::R32Uint;         ///< object id
     gpu::Format depth = gpu::Format::D32Float;
 };
 

@@ -50,19 +50,26 @@ inline constexpr int SHADING_MODEL_COUNT = 6;
 
 /// Most light bands a CelBands style may have.
 inline constexpr int MAX_BANDS = 4;
+/// Most shades (n_s) a cel style quantizes to.
+inline constexpr int MAX_SHADES = 16;
+/// n_s a pipeline is built with when its key says 0 (the Style default).
+inline constexpr int DEFAULT_SHADES = 4;
+/// Band count a cel-bands pipeline is built with when its key says 0 (the Style default).
+inline constexpr int DEFAULT_BANDS = 3;
 
 /// Per-object style: the shading model and its parameters.
 struct Style {
     ShadingModel model = ShadingModel::Plain;
-    std::uint8_t shades = 4;  ///< n_s for CelRgb / CelHsl / Combined (1..16)
-    float dark_floor = 0.12f; ///< cel: quantized values never go below this (paper's darkness floor)
-    std::uint8_t bands = 3;   ///< CelBands: number of bands (1..MAX_BANDS)
+    std::uint8_t shades = 4; ///< n_s for CelRgb / CelHsl / Combined (1..16)
+    float dark_floor =
+        0.12f;              ///< cel: quantized values never go below this (paper's darkness floor)
+    std::uint8_t bands = 3; ///< CelBands: number of bands (1..MAX_BANDS)
     /// CelBands: band i covers intensities from thresholds[i-1] (0 for the first) up to
     /// thresholds[i]; the last band extends to infinity.
     std::array<float, MAX_BANDS> thresholds{0.25f, 0.6f, 1.0f, 1.0f};
     /// CelBands: the colour the base colour is multiplied with in each band.
-    std::array<glm::vec3, MAX_BANDS> band_colors{glm::vec3(0.3f), glm::vec3(0.65f),
-                                                 glm::vec3(1.0f), glm::vec3(1.0f)};
+    std::array<glm::vec3, MAX_BANDS> band_colors{glm::vec3(0.3f), glm::vec3(0.65f), glm::vec3(1.0f),
+                                                 glm::vec3(1.0f)};
     float hatch_scale = 1.0f; ///< Hatch / Combined: TAM repeats per UV unit (or per world unit)
 };
 
@@ -94,13 +101,13 @@ enum class Projection : std::uint8_t { Perspective, Orthographic };
 /// A camera; the view matrix is the inverse of its entity's WorldTransform (looks down -Z).
 struct Camera {
     Projection projection = Projection::Perspective;
-    float yfov = 0.8f;     ///< radians, perspective
-    float aspect = 0.0f;   ///< 0: use the render target's aspect
-    float xmag = 1.0f;     ///< orthographic half-width
-    float ymag = 1.0f;     ///< orthographic half-height
+    float yfov = 0.8f;   ///< radians, perspective
+    float aspect = 0.0f; ///< 0: use the render target's aspect
+    float xmag = 1.0f;   ///< orthographic half-width
+    float ymag = 1.0f;   ///< orthographic half-height
     float znear = 0.05f;
-    float zfar = 1000.0f;  ///< perspective: 0 means infinite
-    bool active = true;    ///< the first active camera renders
+    float zfar = 1000.0f; ///< perspective: 0 means infinite
+    bool active = true;   ///< the first active camera renders
 };
 
 /// Kind of a Light.
@@ -111,9 +118,9 @@ enum class LightType : std::uint8_t { Directional, Point, Spot };
 /// Directional lights shine along their entity's -Z axis.
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 diffuse{1.0f};  ///< L_diff
-    glm::vec3 specular{1.0f}; ///< L_spec
-    glm::vec3 ambient{0.05f}; ///< L_amb
+    glm::vec3 diffuse{1.0f};    ///< L_diff
+    glm::vec3 specular{1.0f};   ///< L_spec
+    glm::vec3 ambient{0.05f};   ///< L_amb
     float falloff_k = 10000.0f; ///< k of the diffuse fall-off
     float range = 0.0f;         ///< 0: unlimited
     float inner_cone = 0.0f;    ///< spot, radians

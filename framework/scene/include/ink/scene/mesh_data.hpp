@@ -27,7 +27,7 @@ struct MeshData {
     std::vector<std::uint32_t> indices; ///< triangle list, counter-clockwise front faces
     glm::vec3 bounds_min{0.0f};
     glm::vec3 bounds_max{0.0f};
-    bool has_uv = false;      ///< false: hatching falls back to object-space coordinates
+    bool has_uv = false;        ///< false: hatching falls back to object-space coordinates
     std::int32_t material = -1; ///< index into the model's materials, -1 for the default
 };
 
@@ -56,15 +56,15 @@ struct ImageData {
 /// A material after glTF's metallic-roughness model, reduced to what the styles use.
 struct MaterialData {
     std::string name;
-    glm::vec4 base_color{1.0f};     ///< linear RGBA factor
+    glm::vec4 base_color{1.0f};         ///< linear RGBA factor
     std::int32_t base_color_image = -1; ///< index into the model's images (sRGB), -1 for none
     SamplerData sampler;
     glm::vec3 emissive{0.0f};
     AlphaMode alpha_mode = AlphaMode::Opaque;
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
-    bool unlit = false;             ///< KHR_materials_unlit
-    glm::vec2 uv_offset{0.0f};      ///< KHR_texture_transform
+    bool unlit = false;        ///< KHR_materials_unlit
+    glm::vec2 uv_offset{0.0f}; ///< KHR_texture_transform
     glm::vec2 uv_scale{1.0f};
     float uv_rotation = 0.0f;
 };

@@ -26,10 +26,10 @@ struct Allocation {
 
 /// Counters for reports and tests.
 struct AllocatorStats {
-    std::uint32_t blocks = 0;        ///< live VkDeviceMemory objects
-    std::uint64_t block_bytes = 0;   ///< bytes in those blocks
-    std::uint64_t used_bytes = 0;    ///< bytes handed out
-    std::uint64_t allocations = 0;   ///< live sub-allocations
+    std::uint32_t blocks = 0;                   ///< live VkDeviceMemory objects
+    std::uint64_t block_bytes = 0;              ///< bytes in those blocks
+    std::uint64_t used_bytes = 0;               ///< bytes handed out
+    std::uint64_t allocations = 0;              ///< live sub-allocations
     std::uint64_t device_allocations_total = 0; ///< vkAllocateMemory calls so far
 };
 

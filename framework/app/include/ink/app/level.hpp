@@ -1,0 +1,36 @@
+#pragma once
+// Level files (assets/levels/*.json): objects built from Inkwell's procedural meshes (and, once
+// the glTF importer is wired, glTF models), their materials, styles and outlines, the lights and
+// the camera. Schema: docs/levels.md.
+
+#include <ink/core/result.hpp>
+#include <ink/ecs/entity.hpp>
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ink::app {
+
+class App;
+
+/// What a loaded level added to the world.
+struct LevelInfo {
+    std::string name;
+    std::vector<ecs::Entity> entities; ///< every entity the level created
+    std::uint64_t triangles = 0;       ///< triangles of all its renderables
+    bool has_camera = false;
+    glm::vec3 camera_target{0.0f};     ///< what the level's camera looks at (orbit centre)
+    std::vector<std::string> warnings; ///< unknown keys and the like
+};
+
+/// Loads a level file into the app's world and renderer. Errors name the file, the JSON path
+/// and what is wrong ("demo.json: /objects/2/mesh: unknown mesh 'teapot'").
+Result<LevelInfo> load_level(App& app, const std::filesystem::path& path);
+
+/// The level scripts/run and the capture tool use when none is given.
+std::filesystem::path default_level_path();
+
+} // namespace ink::app

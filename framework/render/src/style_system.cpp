@@ -1,0 +1,232 @@
+#include <ink/core/check.hpp>
+#include <ink/render/camera.hpp>
+#include <ink/render/renderer.hpp>
+#include <ink/render/style_params.hpp>
+#include <ink/render/style_system.hpp>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ink::render {
+namespace {
+
+// Bounding sphere of a mesh's box under a world matrix.
+struct Sphere {
+    glm::vec3 centre;
+    float radius;
+};
+
+Sphere world_sphere(const MeshInfo& mesh, const glm::mat4& world) {
+    const glm::vec3 c =
+        glm::vec3(world * glm::vec4((mesh.bounds_min + mesh.bounds_max) * 0.5f, 1.0f));
+    const float scale =
+        std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
+                  glm::length(glm::vec3(world[2]))});
+    return {c, glm::length(mesh.bounds_max - mesh.bounds_min) * 0.5f * scale};
+}
+
+// Gribb-Hartmann planes of a view-projection (Vulkan depth 0..1).
+std::array<glm::vec4, 6> frustum_planes(const glm::mat4& vp) {
+    const glm::vec4 r0(vp[0][0], vp[1][0], vp[2][0], vp[3][0]);
+    const glm::vec4 r1(vp[0][1], vp[1][1], vp[2][1], vp[3][1]);
+    const glm::vec4 r2(vp[0][2], vp[1][2], vp[2][2], vp[3][2]);
+    const glm::vec4 r3(vp[0][3], vp[1][3], vp[2][3], vp[3][3]);
+    std::array<glm::vec4, 6> p = {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r2, r3 - r2};
+    for (glm::vec4& plane : p) {
+        plane /= glm::length(glm::vec3(plane));
+    }
+    return p;
+}
+
+bool outside(const std::array<glm::vec4, 6>& planes, const Sphere& s, bool infinite_far) {
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+        if (infinite_far && i == 5) {
+            continue;
+        }
+        if (glm::dot(glm::vec3(planes[i]), s.centre) + planes[i].w < -s.radius) {
+            return true;
+        }
+    }
+    return false;
+}
+
+ObjectData object_data(const scene::Style& style, const scene::Outline* outline,
+                       const MaterialInfo& material, const MeshInfo& mesh, const glm::mat4& world,
+                       std::uint32_t id) {
+    ObjectData o;
+    o.model = world;
+    o.normal_matrix = glm::inverseTranspose(world);
+    o.base_color = material.data.base_color;
+    o.emissive = glm::vec4(material.data.emissive, material.data.unlit ? 1.0f : 0.0f);
+    write_style_params(style, o);
+    if (outline != nullptr && outline->enabled) {
+        o.outline = glm::vec4(outline->color, outline->width);
+    }
+    const scene::MaterialData& m = material.data;
+    o.uv_transform = {m.uv_offset.x, m.uv_offset.y, m.uv_scale.x, m.uv_scale.y};
+    std::uint32_t flags = 0;
+    if (material.has_texture && mesh.has_uv) {
+        flags |= OBJECT_HAS_TEXTURE;
+    }
+    if (mesh.has_uv) {
+        flags |= OBJECT_HAS_UV;
+    }
+    o.ids = {id, flags, 0u, 0u};
+    return o;
+}
+
+} // namespace
+
+PipelineKey resolve_key(const scene::Style& style, const Renderer& renderer,
+                        const scene::Renderable& renderable, const glm::mat4& world) {
+    PipelineKey key = style_pipeline_key(style);
+    key.pass = static_cast<std::uint8_t>(PassKind::Scene);
+    const MaterialInfo& material = renderer.material(renderable.material);
+    if (material.data.double_sided) {
+        key.flags |= KEY_DOUBLE_SIDED;
+    }
+    if (material.data.alpha_mode == scene::AlphaMode::Blend) {
+        key.flags |= KEY_ALPHA_BLEND;
+    }
+    // A mirroring transform turns counter-clockwise triangles clockwise on screen.
+    if (glm::determinant(glm::mat3(world)) < 0.0f) {
+        key.flags |= KEY_FRONT_CLOCKWISE;
+    }
+    return key;
+}
+
+GpuLight to_gpu_light(const scene::Light& light, const glm::mat4& world) {
+    GpuLight g;
+    const glm::vec3 position(world[3]);
+    const glm::vec3 forward = glm::normalize(-glm::vec3(world[2]));
+    g.position = glm::vec4(position, static_cast<float>(light.type));
+    g.direction = glm::vec4(forward, std::cos(light.outer_cone));
+    g.diffuse = glm::vec4(light.diffuse, light.falloff_k);
+    g.specular = glm::vec4(light.specular, light.range);
+    g.ambient = glm::vec4(light.ambient, std::cos(light.inner_cone));
+    return g;
+}
+
+std::vector<GpuLight> default_lights(const glm::vec3& lo, const glm::vec3& hi, float falloff_k) {
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
+    GpuLight key;
+    key.position = glm::vec4(centre + glm::vec3(-2.5f, 3.0f, 3.5f) * radius, 1.0f);
+    key.diffuse = glm::vec4(0.95f, 0.92f, 0.85f, falloff_k);
+    key.specular = glm::vec4(0.5f, 0.5f, 0.5f, 0.0f);
+    key.ambient = glm::vec4(0.04f, 0.04f, 0.05f, 1.0f);
+    GpuLight fill;
+    fill.position = glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
+    fill.direction = glm::vec4(glm::normalize(glm::vec3(0.6f, -0.2f, -0.5f)), 0.0f);
+    fill.diffuse = glm::vec4(0.12f, 0.13f, 0.16f, falloff_k);
+    fill.ambient = glm::vec4(0.02f, 0.02f, 0.02f, 1.0f);
+    return {key, fill};
+}
+
+std::vector<PipelineKey> collect_keys(ecs::World& world) {
+    const Renderer* renderer = world.resource<RendererRef>().renderer;
+    INK_CHECK(renderer != nullptr, "collect_keys: RendererRef not set");
+    std::vector<PipelineKey> keys;
+    const scene::Style plain;
+    world.view<const scene::WorldTransform, const scene::Renderable>().each(
+        [&](ecs::Entity e, const scene::WorldTransform& wt, const scene::Renderable& r) {
+            const scene::Style* style = world.try_get<scene::Style>(e);
+            const PipelineKey key =
+                resolve_key(style != nullptr ? *style : plain, *renderer, r, wt.matrix);
+            if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+                keys.push_back(key);
+            }
+        });
+    return keys;
+}
+
+void prepare_frame(ecs::World& world) {
+    const Renderer* renderer = world.resource<RendererRef>().renderer;
+    INK_CHECK(renderer != nullptr, "prepare_frame: RendererRef not set");
+    FrameScene& frame = world.resource<FrameScene>();
+    frame.draws.clear();
+    frame.lights.clear();
+    frame.culled = 0;
+
+    // Bounds first: they frame the view when there is no camera and scale default lights.
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(-std::numeric_limits<float>::max());
+    bool any = false;
+    world.view<const scene::WorldTransform, const scene::Renderable>().each(
+        [&](const scene::WorldTransform& wt, const scene::Renderable& r) {
+            if (!r.visible) {
+                return;
+            }
+            const MeshInfo& mesh = renderer->mesh(r.mesh);
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::vec3 local((corner & 1) != 0 ? mesh.bounds_max.x : mesh.bounds_min.x,
+                                      (corner & 2) != 0 ? mesh.bounds_max.y : mesh.bounds_min.y,
+                                      (corner & 4) != 0 ? mesh.bounds_max.z : mesh.bounds_min.z);
+                const glm::vec3 p = glm::vec3(wt.matrix * glm::vec4(local, 1.0f));
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+            any = true;
+        });
+    if (!any) {
+        lo = glm::vec3(-1.0f);
+        hi = glm::vec3(1.0f);
+    }
+    frame.bounds_min = lo;
+    frame.bounds_max = hi;
+
+    frame.from_camera = false;
+    world.view<const scene::Camera, const scene::WorldTransform>().each(
+        [&](const scene::Camera& cam, const scene::WorldTransform& wt) {
+            if (!frame.from_camera && cam.active) {
+                frame.view = camera_view(cam, wt.matrix, frame.aspect);
+                frame.from_camera = true;
+            }
+        });
+    if (!frame.from_camera) {
+        frame.view = frame_bounds(lo, hi, frame.aspect);
+    }
+
+    world.view<const scene::Light, const scene::WorldTransform>().each(
+        [&](const scene::Light& light, const scene::WorldTransform& wt) {
+            if (frame.lights.size() < static_cast<std::size_t>(MAX_LIGHTS)) {
+                frame.lights.push_back(to_gpu_light(light, wt.matrix));
+            }
+        });
+    if (frame.lights.empty()) {
+        frame.lights = default_lights(lo, hi, frame.default_falloff_k);
+    }
+
+    const auto planes = frustum_planes(frame.view.proj * frame.view.view);
+    const bool infinite_far = frame.view.proj[2][2] == -1.0f;
+    const scene::Style plain;
+    world.view<const scene::WorldTransform, const scene::Renderable>().each(
+        [&](ecs::Entity e, const scene::WorldTransform& wt, const scene::Renderable& r) {
+            if (!r.visible) {
+                return;
+            }
+            const MeshInfo& mesh = renderer->mesh(r.mesh);
+            if (outside(planes, world_sphere(mesh, wt.matrix), infinite_far)) {
+                ++frame.culled;
+                return;
+            }
+            const scene::Style* style = world.try_get<scene::Style>(e);
+            const scene::Style& s = style != nullptr ? *style : plain;
+            DrawItem item;
+            item.key = resolve_key(s, *renderer, r, wt.matrix);
+            item.mesh = r.mesh;
+            item.material = r.material;
+            // Object ids start at 1 (0 is the background in the id target).
+            item.object = frame.draws.add_object(object_data(s, world.try_get<scene::Outline>(e),
+                                                             renderer->material(r.material), mesh,
+                                                             wt.matrix, e.index() + 1));
+            frame.draws.items.push_back(item);
+        });
+    frame.draws.sort();
+}
+
+} // namespace ink::render

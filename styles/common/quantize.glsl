@@ -1,0 +1,59 @@
+// The cel quantizers. They act on display-referred (sRGB-encoded) values in [0, 1], as the
+// paper's engine did, so the n_s levels are evenly spaced on screen. Shade and band counts come
+// in as arguments (the fragment shaders pass specialisation constants).
+// C++ reference: styles/common/color_math.hpp.
+#ifndef INK_QUANTIZE_GLSL
+#define INK_QUANTIZE_GLSL
+
+#include "color.glsl"
+#include "hsl.glsl"
+
+// Rec. 709 luminance weights of linear RGB (the cel-bands light intensity).
+const vec3 INK_LUMA = vec3(0.2126, 0.7152, 0.0722);
+
+// eq. 3: C_cel = floor(C * n_s + 0.5) / n_s, giving the n_s + 1 levels 0, 1/n_s, ..., 1.
+float quantize(float c, int shades) {
+    float n = float(shades);
+    return floor(clamp(c, 0.0, 1.0) * n + 0.5) / n;
+}
+
+vec3 quantize(vec3 c, int shades) {
+    return vec3(quantize(c.r, shades), quantize(c.g, shades), quantize(c.b, shades));
+}
+
+// cel-rgb: eq. 3 per channel, never darker than dark_floor times the encoded base colour (unlit
+// sides keep the object's hue instead of going black).
+vec3 cel_rgb(vec3 lit_encoded, vec3 base_encoded, int shades, float dark_floor) {
+    return max(quantize(lit_encoded, shades), dark_floor * base_encoded);
+}
+
+// cel-hsl: hue kept, saturation and lightness quantized with eq. 3, lightness never below
+// dark_floor.
+vec3 cel_hsl(vec3 lit_encoded, int shades, float dark_floor) {
+    vec3 hsl = rgb_to_hsl(lit_encoded);
+    hsl.y = quantize(hsl.y, shades);
+    hsl.z = max(quantize(hsl.z, shades), dark_floor);
+    return hsl_to_rgb(hsl);
+}
+
+// cel-bands intensity: sRGB-encoded luminance of the diffuse light (ambient included).
+float band_intensity(vec3 diffuse_light) {
+    return srgb_encode(vec3(dot(diffuse_light, INK_LUMA))).x;
+}
+
+// Band i covers [thresholds[i-1], thresholds[i]); band 0 starts at 0, the last has no upper end.
+int band_index(float intensity, vec4 thresholds, int bands) {
+    int band = 0;
+    for (int i = 0; i < bands - 1; ++i) {
+        band += intensity >= thresholds[i] ? 1 : 0;
+    }
+    return band;
+}
+
+// cel-bands: the encoded base colour times the colour (rgb) of the intensity's band.
+vec3 cel_bands(vec3 base_encoded, float intensity, vec4 thresholds, vec4 band_colors[4],
+               int bands) {
+    return base_encoded * band_colors[band_index(intensity, thresholds, bands)].rgb;
+}
+
+#endif

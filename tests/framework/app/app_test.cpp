@@ -1,0 +1,167 @@
+// The App end to end, headless on lavapipe with validation: entities in, pixels out.
+#include <ink/app/app.hpp>
+#include <ink/gpu/readback.hpp>
+#include <ink/gpu/vulkan/context.hpp>
+#include <ink/render/procedural.hpp>
+#include <ink/scene/components.hpp>
+
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+#include <vector>
+
+namespace {
+
+using namespace ink;
+
+class AppTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        m_before = gpu::Context::process_validation_counts().total();
+        app::AppOptions options;
+        options.size = {320, 180};
+        options.validate = true;
+        options.pipeline_cache = "none";
+        auto created = app::App::create(options);
+        if (!created) {
+            GTEST_SKIP() << created.error().message;
+        }
+        m_app = std::move(*created);
+    }
+    void TearDown() override {
+        m_app.reset();
+        EXPECT_EQ(gpu::Context::process_validation_counts().total(), m_before);
+    }
+
+    ecs::Entity spawn(const scene::MeshData& mesh, glm::vec3 at, glm::vec4 color,
+                      scene::ShadingModel model = scene::ShadingModel::Plain) {
+        auto handle = m_app->renderer().add_mesh(mesh);
+        EXPECT_TRUE(handle);
+        scene::MaterialData material;
+        material.base_color = color;
+        auto mat = m_app->renderer().add_material(material);
+        EXPECT_TRUE(mat);
+        ecs::World& w = m_app->world();
+        ecs::Entity e = w.create();
+        w.emplace<scene::Transform>(e, scene::Transform{at, glm::quat(1, 0, 0, 0), glm::vec3(1)});
+        w.emplace<scene::WorldTransform>(e);
+        w.emplace<scene::Renderable>(e, scene::Renderable{*handle, *mat, true});
+        scene::Style style;
+        style.model = model;
+        w.emplace<scene::Style>(e, style);
+        return e;
+    }
+
+    gpu::HostImage read(gpu::ImageId image) {
+        auto host = gpu::read_image(m_app->device(), image);
+        EXPECT_TRUE(host);
+        return host ? *host : gpu::HostImage{};
+    }
+
+    std::unique_ptr<app::App> m_app;
+    std::uint32_t m_before = 0;
+};
+
+TEST_F(AppTest, RendersEntitiesAndWritesTheirIds) {
+    ecs::Entity a = spawn(render::make_sphere(), {-1.5f, 0, 0}, {0.9f, 0.2f, 0.2f, 1});
+    ecs::Entity b = spawn(render::make_cube(0.8f), {1.5f, 0, 0}, {0.2f, 0.3f, 0.9f, 1});
+    ASSERT_TRUE(m_app->prepare());
+    ASSERT_TRUE(m_app->run(3));
+    const gpu::HostImage ids = read(m_app->renderer().targets().id);
+    std::set<std::uint32_t> seen;
+    for (std::size_t i = 0; i < ids.bytes.size(); i += 4) {
+        std::uint32_t v;
+        std::memcpy(&v, &ids.bytes[i], 4);
+        seen.insert(v);
+    }
+    EXPECT_EQ(seen, (std::set<std::uint32_t>{0u, a.index() + 1, b.index() + 1}));
+    EXPECT_EQ(m_app->renderer().scene_stats().draws, 2u);
+    EXPECT_EQ(m_app->renderer().scene_stats().pipeline_binds, 1u) << "one key: one bind";
+}
+
+TEST_F(AppTest, StaticSceneCreatesNoPipelineAfterTheFirstFrame) {
+    spawn(render::make_torus(), {0, 0, 0}, {0.8f, 0.5f, 0.2f, 1});
+    spawn(render::make_sphere(), {2, 0, 0}, {0.3f, 0.8f, 0.2f, 1});
+    ASSERT_TRUE(m_app->prepare());
+    ASSERT_TRUE(m_app->run(1));
+    const auto after_first = m_app->device().pipelines_created();
+    ASSERT_TRUE(m_app->run(10));
+    EXPECT_EQ(m_app->device().pipelines_created(), after_first);
+}
+
+TEST_F(AppTest, MovingAnEntityMovesItsPixelsNextFrame) {
+    ecs::Entity e = spawn(render::make_sphere(0.5f), {-2, 0, 0}, {0.1f, 0.1f, 0.1f, 1});
+    spawn(render::make_plane(4.0f), {0, -1, 0}, {0.9f, 0.9f, 0.9f, 1}); // fixes the framing
+    ASSERT_TRUE(m_app->prepare());
+    ASSERT_TRUE(m_app->run(1));
+    auto centroid = [&] {
+        const gpu::HostImage ids = read(m_app->renderer().targets().id);
+        double x = 0;
+        double n = 0;
+        for (std::uint32_t y = 0; y < ids.height; ++y) {
+            for (std::uint32_t px = 0; px < ids.width; ++px) {
+                std::uint32_t v;
+                std::memcpy(&v, &ids.bytes[(y * ids.width + px) * 4], 4);
+                if (v == e.index() + 1) {
+                    x += px;
+                    n += 1;
+                }
+            }
+        }
+        return n > 0 ? x / n : -1.0;
+    };
+    const double before = centroid();
+    m_app->world().patch<scene::Transform>(e).translation.x = 2.0f;
+    ASSERT_TRUE(m_app->run(1));
+    const double after = centroid();
+    ASSERT_GT(before, 0);
+    EXPECT_GT(after, before + 20) << "the sphere moved right on screen";
+}
+
+// Issue 6: four styles in one frame bind four pipelines once each; changing one object's Style
+// changes that object's pixels only, and compiles nothing (App::prepare prewarmed every style).
+TEST_F(AppTest, FourStylesBindFourPipelinesAndAStyleChangeTouchesOnlyItsObject) {
+    using scene::ShadingModel;
+    const ShadingModel models[] = {ShadingModel::Plain, ShadingModel::CelRgb, ShadingModel::CelHsl,
+                                   ShadingModel::CelBands};
+    std::vector<ecs::Entity> objects;
+    for (int i = 0; i < 4; ++i) {
+        objects.push_back(spawn(render::make_sphere(0.8f), {(i - 1.5f) * 2.0f, 0, 0},
+                                {0.8f, 0.3f + 0.1f * i, 0.2f, 1}, models[i]));
+    }
+    // A second plain object: its key equals the first one's, so it adds a draw, not a bind.
+    objects.push_back(spawn(render::make_cube(0.4f), {0, 1.5f, 0}, {0.3f, 0.3f, 0.8f, 1}));
+    ASSERT_TRUE(m_app->prepare());
+    ASSERT_TRUE(m_app->run(2));
+    EXPECT_EQ(m_app->renderer().scene_stats().draws, 5u);
+    EXPECT_EQ(m_app->renderer().scene_stats().pipeline_binds, 4u) << "one bind per distinct key";
+    const gpu::HostImage before = read(m_app->renderer().targets().color);
+    const gpu::HostImage ids = read(m_app->renderer().targets().id);
+    const auto pipelines = m_app->device().pipelines_created();
+
+    scene::Style changed = m_app->world().get<scene::Style>(objects[0]);
+    changed.model = ShadingModel::CelHsl;
+    changed.shades = 4;
+    m_app->world().emplace_or_replace<scene::Style>(objects[0], changed);
+    ASSERT_TRUE(m_app->run(1));
+    const gpu::HostImage after = read(m_app->renderer().targets().color);
+    EXPECT_EQ(m_app->device().pipelines_created(), pipelines) << "style change compiled nothing";
+
+    std::size_t changed_inside = 0;
+    std::size_t changed_outside = 0;
+    const std::uint32_t target_id = objects[0].index() + 1;
+    for (std::size_t px = 0; px < before.bytes.size() / 4; ++px) {
+        const bool differs = std::memcmp(&before.bytes[px * 4], &after.bytes[px * 4], 3) != 0;
+        std::uint32_t id;
+        std::memcpy(&id, &ids.bytes[px * 4], 4);
+        if (differs) {
+            (id == target_id ? changed_inside : changed_outside) += 1;
+        }
+    }
+    EXPECT_GT(changed_inside, 100u) << "the restyled sphere looks different";
+    EXPECT_EQ(changed_outside, 0u) << "nothing else changed";
+}
+
+} // namespace

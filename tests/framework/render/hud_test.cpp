@@ -1,0 +1,200 @@
+// The HUD on lavapipe with validation on: it changes the frame only inside its panel, draws
+// legible text, compiles nothing mid-run, looks the same on sRGB outputs, and a 1280x720
+// screenshot with live figures is written for a person to look at.
+#include "render_fixture.hpp"
+
+#include <ink/timing/clock.hpp>
+#include <ink/tools/image_file.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace {
+
+using namespace ink;
+
+using Hud = test::RenderTest;
+
+render::HudFigures sample_figures() {
+    render::HudFigures f;
+    f.device = "test device";
+    f.styles = {"plain"};
+    f.frames = 240;
+    f.fps = 60.0;
+    f.mean_ms = 16.67;
+    f.p99_ms = 17.5;
+    f.gpu_state = timing::GpuTimingState::Available;
+    f.gpu_frame = 100;
+    f.gpu_latency = 2;
+    f.passes = {{"scene", 1.5, 1.4}, {"composite", 0.3, 0.3}, {"hud", 0.1, 0.1}};
+    f.commands_frame = 101;
+    f.commands = {2, 2, 4, 9216};
+    f.hud_commands = {1, 1, 1, 1000};
+    return f;
+}
+
+struct Diff {
+    std::size_t pixels = 0;
+    std::uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0; // inclusive bounds
+};
+
+Diff diff(const gpu::HostImage& a, const gpu::HostImage& b) {
+    Diff d;
+    for (std::uint32_t y = 0; y < a.height; ++y) {
+        for (std::uint32_t x = 0; x < a.width; ++x) {
+            const std::size_t i = (std::size_t{y} * a.width + x) * 4;
+            if (!std::equal(&a.bytes[i], &a.bytes[i] + 4, &b.bytes[i])) {
+                ++d.pixels;
+                d.x0 = std::min(d.x0, x);
+                d.y0 = std::min(d.y0, y);
+                d.x1 = std::max(d.x1, x);
+                d.y1 = std::max(d.y1, y);
+            }
+        }
+    }
+    return d;
+}
+
+// Pixels inside the rectangle brighter than `level` in every channel (the HUD's light text on
+// its dark panel).
+std::size_t bright_pixels(const gpu::HostImage& img, const render::HudRect& r, int level) {
+    std::size_t n = 0;
+    for (auto y = std::uint32_t(r.y); y < std::uint32_t(r.y + r.height); ++y) {
+        for (auto x = std::uint32_t(r.x); x < std::uint32_t(r.x + r.width); ++x) {
+            const std::uint8_t* p = &img.bytes[(std::size_t{y} * img.width + x) * 4];
+            n += (p[0] > level && p[1] > level && p[2] > level) ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+TEST_F(Hud, ChangesPixelsOnlyInsideItsPanel) {
+    gpu::OffscreenPresenter presenter(device(), {1280, 720});
+    make_hud(presenter.format());
+    m_hud->set_figures(sample_figures());
+    auto without = frame(presenter, nullptr, true);
+    m_renderer->set_overlay(m_hud->overlay());
+    auto with = frame(presenter, nullptr, true);
+    ASSERT_TRUE(without && with);
+
+    const render::HudRect& panel = m_hud->panel();
+    ASSERT_GT(panel.width, 100.0f);
+    ASSERT_GT(panel.height, 100.0f);
+    EXPECT_LT(panel.width, 640.0f) << "a top-left panel, not a full-screen one";
+    EXPECT_LT(panel.height, 400.0f);
+    const Diff d = diff(*without, *with);
+    const double area = double(panel.width) * double(panel.height);
+    // The translucent panel darkens every pixel it covers except its rounded corners.
+    EXPECT_GT(double(d.pixels), 0.9 * area);
+    EXPECT_LE(double(d.pixels), area);
+    EXPECT_GE(d.x0, std::uint32_t(std::floor(panel.x)));
+    EXPECT_GE(d.y0, std::uint32_t(std::floor(panel.y)));
+    EXPECT_LT(d.x1, std::uint32_t(std::ceil(panel.x + panel.width)));
+    EXPECT_LT(d.y1, std::uint32_t(std::ceil(panel.y + panel.height)));
+    EXPECT_GT(bright_pixels(*with, panel, 180), 1000u) << "light text on the panel";
+    // One window with one texture: its background and its (clipped) text.
+    EXPECT_EQ(m_hud->own_commands().draws, 2u);
+    EXPECT_EQ(m_hud->own_commands().pipeline_binds, 1u);
+    EXPECT_EQ(m_hud->own_commands().descriptor_binds, 1u);
+}
+
+TEST_F(Hud, DisabledHudLeavesTheFrameAloneAndCompilesNothingMidRun) {
+    gpu::OffscreenPresenter presenter(device(), {320, 180});
+    make_hud(presenter.format());
+    render::HudFigures f = sample_figures();
+    m_hud->set_figures(f);
+    auto plain = frame(presenter, nullptr, true);
+    const std::uint64_t pipelines = device().pipelines_created();
+    m_renderer->set_overlay(m_hud->overlay());
+    m_hud->toggle();
+    EXPECT_FALSE(m_hud->enabled);
+    auto disabled = frame(presenter, nullptr, true);
+    ASSERT_TRUE(plain && disabled);
+    EXPECT_EQ(diff(*plain, *disabled).pixels, 0u);
+    EXPECT_EQ(m_hud->own_commands().draws, 0u);
+
+    m_hud->toggle();
+    // Growing text grows the per-slot buffers mid-run (old ones destroyed deferred): frames in
+    // flight keep drawing from theirs without a validation message.
+    for (int i = 0; i < 8; ++i) {
+        f.styles.assign(std::size_t(1 + 4 * i), "a-style-with-a-long-name");
+        m_hud->set_figures(f);
+        frame(presenter, nullptr, i == 7);
+    }
+    EXPECT_EQ(m_hud->own_commands().draws, 2u);
+    EXPECT_EQ(device().pipelines_created(), pipelines) << "prepare() made every HUD pipeline";
+}
+
+TEST_F(Hud, PanelLooksTheSameOnSrgbOutputs) {
+    gpu::OffscreenPresenter unorm(device(), {640, 360}, gpu::Format::RGBA8Unorm);
+    gpu::OffscreenPresenter srgb(device(), {640, 360}, gpu::Format::RGBA8Srgb);
+    make_hud(unorm.format());
+    ASSERT_TRUE(m_hud->prepare(srgb.format()));
+    EXPECT_EQ(m_hud->prepared_formats(), 2u);
+    m_hud->set_figures(sample_figures());
+    m_renderer->set_overlay(m_hud->overlay());
+    auto a = frame(unorm, nullptr, true);
+    auto b = frame(srgb, nullptr, true);
+    ASSERT_TRUE(a && b);
+    const render::HudRect& p = m_hud->panel();
+    // A background pixel in the top padding, clear of the rounded corner, over white paper.
+    const auto x = std::uint32_t(p.x + 20);
+    const auto y = std::uint32_t(p.y + 2);
+    const std::size_t i = (std::size_t{y} * a->width + x) * 4;
+    std::printf("panel over white: unorm %d %d %d, srgb %d %d %d\n", a->bytes[i], a->bytes[i + 1],
+                a->bytes[i + 2], b->bytes[i], b->bytes[i + 1], b->bytes[i + 2]);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(int(a->bytes[i + c]), int(b->bytes[i + c]), 8) << "channel " << c;
+        EXPECT_LT(int(b->bytes[i + c]), 110) << "the panel is dark on sRGB outputs too";
+    }
+}
+
+TEST_F(Hud, Screenshot1280x720WithLiveFigures) {
+    gpu::OffscreenPresenter presenter(device(), {1280, 720});
+    timing::SteadyClock clock;
+    render::FrameProfiler profiler(clock, device().info());
+    render::HudOptions options;
+    make_hud(presenter.format(), options);
+    m_hud->set_styles({"plain"});
+    m_renderer->set_overlay(m_hud->overlay());
+    std::optional<gpu::HostImage> image;
+    std::uint64_t pipelines = 0;
+    constexpr int FRAMES = 120; // enough for p99 to be more than the first (slowest) frame
+    for (int i = 0; i < FRAMES; ++i) {
+        image = frame(presenter, &profiler, i == FRAMES - 1);
+        if (i == 0) {
+            pipelines = device().pipelines_created(); // the renderer's composite is made lazily
+        }
+    }
+    ASSERT_TRUE(image);
+    EXPECT_EQ(device().pipelines_created(), pipelines);
+
+    // What the screenshot shows: the lines of the last frame (printed for the reader to compare).
+    bool gpu_line = false;
+    for (const render::HudLine& line : m_hud->lines()) {
+        std::printf("HUD | %s\n", line.text.c_str());
+        gpu_line = gpu_line || line.text.rfind("GPU ms ", 0) == 0;
+        if (device().info().timestamps) {
+            EXPECT_EQ(line.text.find("n/a"), std::string::npos) << line.text;
+        }
+    }
+    EXPECT_TRUE(gpu_line);
+    EXPECT_EQ(m_hud->lines().front().text, device().info().name);
+    std::printf("profiler | %s\n", profiler.to_json()["cpu"]["window"].dump().c_str());
+    EXPECT_GT(bright_pixels(*image, m_hud->panel(), 180), 1000u);
+
+    const char* dir = std::getenv("INK_HUD_SCREENSHOT_DIR");
+    const std::filesystem::path out =
+        std::filesystem::path(dir != nullptr ? dir : std::filesystem::temp_directory_path()) /
+        "inkwell-hud-1280x720.png";
+    auto written = tools::write_image_file(out, *image);
+    ASSERT_TRUE(written) << written.error().message;
+    std::printf("screenshot | %s\n", out.c_str());
+}
+
+} // namespace

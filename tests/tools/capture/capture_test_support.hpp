@@ -1,0 +1,150 @@
+#pragma once
+// Helpers shared by the inkwell-capture tests: run the binary, read its files.
+#include <ink/render/style_library.hpp>
+#include <ink/styles/builtin.hpp>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace ink::capture_test {
+
+namespace fs = std::filesystem;
+
+inline const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-capture";
+
+/// A fresh, empty folder under the temp directory, unique to this process (ctest runs every
+/// test in a process of its own, possibly in parallel).
+inline fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() /
+                         ("inkwell-capture-test-" + std::to_string(::getpid()) + "-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// Runs the tool with `args`; stdout and stderr go to separate strings. Returns the exit code.
+inline int run_tool(const std::string& args, std::string* out = nullptr,
+                    std::string* err = nullptr) {
+    static int counter = 0;
+    const fs::path base =
+        fs::temp_directory_path() /
+        ("inkwell-capture-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    const std::string cmd =
+        TOOL.string() + " " + args + " >" + base.string() + ".out 2>" + base.string() + ".err";
+    const int status = std::system(cmd.c_str());
+    auto slurp = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    if (out != nullptr) {
+        *out = slurp(base.string() + ".out");
+    }
+    if (err != nullptr) {
+        *err = slurp(base.string() + ".err");
+    }
+    fs::remove(base.string() + ".out");
+    fs::remove(base.string() + ".err");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The whole file as bytes.
+inline std::string read_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// An 8-bit RGBA image read with OpenImageIO (empty when unreadable).
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+
+inline Image load_png(const fs::path& path) {
+    Image img;
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        return img;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    img.width = spec.width;
+    img.height = spec.height;
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(img.width) * img.height *
+                                     spec.nchannels);
+    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+    in->close();
+    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4, 255);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(img.width) * img.height; ++i) {
+        for (int c = 0; c < std::min(spec.nchannels, 4); ++c) {
+            img.rgba[i * 4 + c] = pixels[i * spec.nchannels + c];
+        }
+    }
+    return img;
+}
+
+/// Three registered styles including plain (fewer if fewer are registered).
+inline std::vector<std::string> three_styles() {
+    render::StyleLibrary library;
+    styles::register_builtin_styles(library);
+    std::vector<std::string> names = library.names();
+    std::vector<std::string> out = {"plain"};
+    for (const std::string& n : names) {
+        if (n != "plain" && out.size() < 3) {
+            out.push_back(n);
+        }
+    }
+    return out;
+}
+
+/// Names joined with commas.
+inline std::string comma_list(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) {
+        s += (s.empty() ? "" : ",") + n;
+    }
+    return s;
+}
+
+/// Whether the tool's stderr says there is no usable Vulkan device (the test then skips).
+inline bool no_device(const std::string& err) {
+    return err.find("Vulkan") != std::string::npos && (err.find("no usable") != std::string::npos ||
+                                                       err.find("no Vulkan") != std::string::npos);
+}
+
+/// Non-empty lines of text.
+inline std::size_t line_count(const std::string& text) {
+    std::size_t n = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        n += line.empty() ? 0 : 1;
+    }
+    return n;
+}
+
+/// Files in a folder (names), hidden ones included.
+inline std::vector<std::string> list_dir(const fs::path& dir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        names.push_back(e.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace ink::capture_test

@@ -1,0 +1,24 @@
+#pragma once
+// The measurement: one App, the level loaded once, every style rendered along the same camera
+// path in interleaved rounds (A B C ... A B C ...). Per segment: `warmup` unrecorded frames,
+// `frames` measured ones, then FRAMES_IN_FLIGHT unrecorded drain frames that collect the GPU
+// times of the last measured frames (and, in round 0, the style's screenshot).
+
+#include "capture_types.hpp"
+#include "progress.hpp"
+
+#include <ink/core/result.hpp>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace ink::capture {
+
+/// Runs the capture of `styles` (registered names, validated by the caller). Errors keep their
+/// kind (no device / bad level: exit 2; GPU or internal: exit 1). `stop` set (SIGINT) ends the
+/// run with an error after the current frame.
+Result<CaptureResult> run_capture(const Options& options, const std::vector<std::string>& styles,
+                                  Progress& progress, const std::atomic<bool>& stop);
+
+} // namespace ink::capture
