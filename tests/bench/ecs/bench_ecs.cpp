@@ -84,6 +84,26 @@ void view_2(benchmark::State& state) {
 }
 BENCHMARK(view_2)->Unit(benchmark::kMillisecond);
 
+// view_2 with the Velocity pool in random order, so every entity is looked up through the sparse
+// array (view_2 itself takes the aligned path: entities got both components in step).
+void view_2_shuffled(benchmark::State& state) {
+    std::vector<ink::ecs::Entity> entities;
+    auto world = make_world(&entities);
+    std::shuffle(entities.begin(), entities.end(), std::mt19937(99));
+    world->storage<Velocity>().arrange(entities);
+    const float dt = 1.0f / 60.0f;
+    for (auto _ : state) {
+        world->view<Position, const Velocity>().each([dt](Position& p, const Velocity& v) {
+            p.x += v.x * dt;
+            p.y += v.y * dt;
+            p.z += v.z * dt;
+        });
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * ENTITIES);
+}
+BENCHMARK(view_2_shuffled)->Unit(benchmark::kMillisecond);
+
 // Baseline for view_2: the same loop over two plain arrays (no entities, no lookups, no ticks),
 // so docs/perf-ecs.md can give view_2 as a ratio of what the memory system allows.
 void baseline_arrays_2(benchmark::State& state) {

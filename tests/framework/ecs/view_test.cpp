@@ -138,4 +138,70 @@ TEST_F(EcsView, StaleEntitiesAreNeverVisited) {
     EXPECT_EQ(collect(world.view<Velocity>()), (std::vector<Entity>{e[0], e[3], e[4], fresh}));
 }
 
+TEST(EcsViewAlignment, AlignedPrefixFollowsPackedOrder) {
+    World world;
+    std::vector<Entity> es;
+    for (int i = 0; i < 3000; ++i) { // several pages
+        es.push_back(world.create());
+        world.emplace<Position>(es.back());
+        world.emplace<Velocity>(es.back());
+    }
+    const auto& p = world.storage<Position>();
+    const auto& v = world.storage<Velocity>();
+    EXPECT_EQ(p.aligned_prefix(v), 3000u);
+    const Entity extra = world.create();
+    world.emplace<Position>(extra); // only in one pool: the prefix stays
+    EXPECT_EQ(p.aligned_prefix(v), 3000u);
+    world.emplace<Velocity>(extra); // appended to both in step: it grows
+    EXPECT_EQ(p.aligned_prefix(v), 3001u);
+    world.remove<Velocity>(es[10]); // swap-and-pop in one pool only
+    EXPECT_EQ(p.aligned_prefix(v), 10u);
+    std::vector<Entity> order(es.rbegin(), es.rend());
+    world.storage<Position>().arrange(order);
+    EXPECT_EQ(p.aligned_prefix(v), 0u);
+}
+
+TEST(EcsViewAlignment, AlignedAndScatteredPoolsIterateAlike) {
+    // Same entities and values; in one world the pools share packed order, in the other not.
+    World aligned;
+    World scattered;
+    std::vector<Entity> a;
+    std::vector<Entity> b;
+    for (int i = 0; i < 2500; ++i) {
+        a.push_back(aligned.create());
+        b.push_back(scattered.create());
+        for (World* w : {&aligned, &scattered}) {
+            const Entity e = w == &aligned ? a.back() : b.back();
+            w->emplace<Position>(e, static_cast<float>(i), 0.0f);
+            w->emplace<Velocity>(e, 1.0f, static_cast<float>(i % 7));
+            if (i % 5 == 0) {
+                w->emplace<Frozen>(e);
+            }
+        }
+    }
+    std::vector<Entity> reversed(b.rbegin(), b.rend());
+    scattered.storage<Velocity>().arrange(reversed);
+    ASSERT_EQ(aligned.storage<Position>().aligned_prefix(aligned.storage<Velocity>()), 2500u);
+    ASSERT_EQ(scattered.storage<Position>().aligned_prefix(scattered.storage<Velocity>()), 0u);
+    for (World* w : {&aligned, &scattered}) {
+        w->view<Position, const Velocity>(ink::ecs::exclude<Frozen>)
+            .each([](Entity, Position& p, const Velocity& v) { p.y += v.dy; });
+        std::vector<Entity>& es = w == &aligned ? a : b;
+        int removed = 0;
+        // Remove as we go: the aligned path hands over to the general one mid-way.
+        w->view<Position, Velocity>().each([&](Entity e, Position& p, Velocity&) {
+            if (static_cast<int>(p.x) % 3 == 0) {
+                w->remove<Velocity>(e);
+                ++removed;
+            }
+        });
+        EXPECT_EQ(removed, 834);
+        for (int i = 0; i < 2500; ++i) {
+            const float expected = i % 5 == 0 ? 0.0f : static_cast<float>(i % 7);
+            ASSERT_FLOAT_EQ(w->get<Position>(es[i]).y, expected) << i;
+            ASSERT_EQ(w->has<Velocity>(es[i]), i % 3 != 0) << i;
+        }
+    }
+}
+
 } // namespace
