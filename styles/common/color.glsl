@@ -18,4 +18,10 @@ vec3 srgb_decode(vec3 encoded) {
     return mix(hi, lo, lessThanEqual(encoded, vec3(0.04045)));
 }
 
+// Scalar form of srgb_encode (one pow instead of three).
+float srgb_encode(float linear) {
+    linear = clamp(linear, 0.0, 1.0);
+    return linear <= 0.0031308 ? linear * 12.92 : 1.055 * pow(linear, 1.0 / 2.4) - 0.055;
+}
+
 #endif

@@ -98,8 +98,8 @@ glm::vec3 cel_hsl(glm::vec3 lit_encoded, int shades, float dark_floor) {
     return hsl_to_rgb(hsl);
 }
 
-float band_intensity(glm::vec3 diffuse_light) {
-    return encode1(glm::dot(diffuse_light, LUMA));
+float band_intensity(glm::vec3 light) {
+    return encode1(glm::dot(light, LUMA));
 }
 
 int band_index(float intensity, const glm::vec4& thresholds, int bands) {

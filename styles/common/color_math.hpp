@@ -41,9 +41,9 @@ glm::vec3 cel_rgb(glm::vec3 lit_encoded, glm::vec3 base_encoded, int shades, flo
 /// dark_floor.
 glm::vec3 cel_hsl(glm::vec3 lit_encoded, int shades, float dark_floor);
 
-/// cel-bands light intensity: the sRGB-encoded luminance of the diffuse light (ambient included),
-/// so thresholds are fractions of on-screen brightness.
-float band_intensity(glm::vec3 diffuse_light);
+/// cel-bands light intensity: the sRGB-encoded luminance of the light (diffuse + specular +
+/// ambient, the paper's C_bright), so thresholds are fractions of on-screen brightness.
+float band_intensity(glm::vec3 light);
 /// Band of an intensity: band i covers [thresholds[i-1], thresholds[i]), band 0 starts at 0 and
 /// the last band (bands - 1) has no upper end. `bands` is 1..4.
 int band_index(float intensity, const glm::vec4& thresholds, int bands);

@@ -36,9 +36,9 @@ vec3 cel_hsl(vec3 lit_encoded, int shades, float dark_floor) {
     return hsl_to_rgb(hsl);
 }
 
-// cel-bands intensity: sRGB-encoded luminance of the diffuse light (ambient included).
-float band_intensity(vec3 diffuse_light) {
-    return srgb_encode(vec3(dot(diffuse_light, INK_LUMA))).x;
+// cel-bands intensity: sRGB-encoded luminance of the light (diffuse + specular + ambient).
+float band_intensity(vec3 light) {
+    return srgb_encode(dot(light, INK_LUMA));
 }
 
 // Band i covers [thresholds[i-1], thresholds[i]); band 0 starts at 0, the last has no upper end.
@@ -51,9 +51,4 @@ int band_index(float intensity, vec4 thresholds, int bands) {
 }
 
 // cel-bands: the encoded base colour times the colour (rgb) of the intensity's band.
-vec3 cel_bands(vec3 base_encoded, float intensity, vec4 thresholds, vec4 band_colors[4],
-               int bands) {
-    return base_encoded * band_colors[band_index(intensity, thresholds, bands)].rgb;
-}
-
 #endif

@@ -15,10 +15,10 @@ layout(location = 2) out uint o_id;      // object id (0 = background)
 
 // Base colour in linear RGBA: material factor times texture.
 vec4 surface_base_color() {
-    ObjectData obj = objects[v_object];
-    vec4 c = obj.base_color;
-    if ((obj.ids.y & 1u) != 0u) {
-        vec2 uv = v_uv * obj.uv_transform.zw + obj.uv_transform.xy;
+    vec4 c = objects[v_object].base_color;
+    if ((objects[v_object].ids.y & 1u) != 0u) {
+        vec4 t = objects[v_object].uv_transform;
+        vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
     }
     return c;

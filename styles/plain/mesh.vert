@@ -17,10 +17,9 @@ layout(location = 3) out vec2 v_uv;
 layout(location = 4) flat out uint v_object;
 
 void main() {
-    ObjectData obj = objects[gl_InstanceIndex];
-    vec4 world = obj.model * vec4(a_position, 1.0);
+    vec4 world = objects[gl_InstanceIndex].model * vec4(a_position, 1.0);
     v_world_pos = world.xyz;
-    v_world_normal = mat3(obj.normal_matrix) * a_normal;
+    v_world_normal = mat3(objects[gl_InstanceIndex].normal_matrix) * a_normal;
     v_view_normal = mat3(frame.view) * v_world_normal;
     v_uv = a_uv;
     v_object = gl_InstanceIndex;
