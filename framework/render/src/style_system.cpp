@@ -210,7 +210,8 @@ void prepare_frame(ecs::World& world) {
                 return;
             }
             const MeshInfo& mesh = renderer->mesh(r.mesh);
-            if (outside(planes, world_sphere(mesh, wt.matrix), infinite_far)) {
+            const Sphere sphere = world_sphere(mesh, wt.matrix);
+            if (outside(planes, sphere, infinite_far)) {
                 ++frame.culled;
                 return;
             }
@@ -220,6 +221,7 @@ void prepare_frame(ecs::World& world) {
             item.key = resolve_key(s, *renderer, r, wt.matrix);
             item.mesh = r.mesh;
             item.material = r.material;
+            item.depth = -(frame.view.view * glm::vec4(sphere.centre, 1.0f)).z;
             // Object ids start at 1 (0 is the background in the id target).
             item.object = frame.draws.add_object(object_data(s, world.try_get<scene::Outline>(e),
                                                              renderer->material(r.material), mesh,

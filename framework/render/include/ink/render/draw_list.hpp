@@ -19,6 +19,7 @@ struct DrawItem {
     MeshHandle mesh;
     MaterialHandle material;
     std::uint32_t object = 0;   ///< index into DrawList::objects (the shader's firstInstance)
+    float depth = 0.0f;         ///< view-space distance of the object's centre (for sorting)
     std::uint64_t sort_key = 0; ///< filled by DrawList::sort()
 };
 
@@ -36,8 +37,9 @@ struct DrawList {
         objects.push_back(data);
         return static_cast<std::uint32_t>(objects.size() - 1);
     }
-    /// Orders opaque draws by pipeline key, then material, then mesh, so binds happen only on
-    /// change; blended draws go last. Stable for equal keys.
+    /// Orders opaque draws by pipeline key (one bind per distinct key), then front to back (so
+    /// early depth testing skips hidden fragments: overdraw is what costs most on a CPU
+    /// rasteriser), then material, then mesh; blended draws go last, back to front. Stable.
     void sort();
 };
 
