@@ -37,7 +37,8 @@ struct ObjectData {
     vec4 band_colors[4]; // cel-bands colours (rgb)
     vec4 outline;        // rgb colour, w width
     vec4 uv_transform;   // xy offset, zw scale
-    uvec4 ids;           // x object id, y flags (bit0 has texture, bit1 has uv), z/w unused
+    uvec4 ids;           // x object id, y flags (bit0 has texture, bit1 has uv), z alpha cutoff
+                         // (float bits), w unused
 };
 
 layout(set = 0, binding = 1, std430) readonly buffer Objects {

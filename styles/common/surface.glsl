@@ -13,13 +13,21 @@ layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colo
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
 layout(location = 2) out uint o_id;      // object id (0 = background)
 
-// Base colour in linear RGBA: material factor times texture.
+// Specialisation constant 10: alpha-tested material (glTF alphaMode MASK): fragments whose
+// alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
+// early depth test.
+layout(constant_id = 10) const bool ALPHA_MASK = false;
+
+// Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
 vec4 surface_base_color() {
     vec4 c = objects[v_object].base_color;
     if ((objects[v_object].ids.y & 1u) != 0u) {
         vec4 t = objects[v_object].uv_transform;
         vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
+    }
+    if (ALPHA_MASK && c.a < uintBitsToFloat(objects[v_object].ids.z)) {
+        discard;
     }
     return c;
 }

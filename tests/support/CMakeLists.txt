@@ -1,4 +1,10 @@
-# Shared test helpers (GPU fixture, image checks).
+# Shared test helpers. ink::test_corpus: the glTF corpora and their acceptance rules (no GPU);
+# ink::test_support: the GPU fixture (validated device, fails on any validation message).
+add_library(ink_test_corpus INTERFACE)
+add_library(ink::test_corpus ALIAS ink_test_corpus)
+target_include_directories(ink_test_corpus INTERFACE include)
+target_link_libraries(ink_test_corpus INTERFACE nlohmann_json::nlohmann_json)
+
 add_library(ink_test_support INTERFACE)
 add_library(ink::test_support ALIAS ink_test_support)
 target_include_directories(ink_test_support INTERFACE include)

@@ -83,12 +83,6 @@ int run(const Options& opt) {
     if (auto w = ink::tools::check_writable(opt.out); !w) {
         return ink::tools::fail(TOOL, w.error().message);
     }
-    const bool level = opt.scene.size() > 5 && opt.scene.ends_with(".json");
-    if (!opt.scene.empty() && !level) {
-        return ink::tools::fail(TOOL, "--scene " + opt.scene +
-                                          ": glTF scenes are not wired into this tool yet; "
-                                          "use a level .json or --mesh");
-    }
     auto model = ink::scene::shading_model_named(opt.style);
 
     ink::app::AppOptions options;
@@ -109,8 +103,8 @@ int run(const Options& opt) {
         return ink::tools::fail(TOOL, "--style " + opt.style + ": unknown (" + known + ")");
     }
     app.world().resource<ink::render::FrameScene>().default_falloff_k = opt.falloff_k;
-    if (level) {
-        auto loaded = ink::app::load_level(app, opt.scene);
+    if (!opt.scene.empty()) {
+        auto loaded = ink::app::load_scene_file(app, opt.scene);
         if (!loaded) {
             return ink::tools::fail(TOOL, loaded.error().message, loaded.error().exit_code());
         }
@@ -167,7 +161,9 @@ int main(int argc, char** argv) {
                  "image file.",
                  TOOL};
     auto* source = cli.add_option_group("source");
-    source->add_option("--scene", opt.scene, "level file (.json, see docs/levels.md) to render");
+    source->add_option(
+        "--scene", opt.scene,
+        "scene to render: glTF 2.0 (.gltf, .glb) or a level (.json, docs/levels.md)");
     source
         ->add_option("--mesh", opt.mesh,
                      "built-in mesh: sphere, torus, cube, plane, knot or cylinder (default torus)")

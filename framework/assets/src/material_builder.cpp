@@ -267,6 +267,13 @@ void build_materials(const ParsedGltf& parsed, const JsonPrepass& prepass,
         if (finite_all(m.emissiveFactor, 3)) {
             mat.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
         }
+        if (m.emissiveTexture.index >= 0 && mat.emissive != glm::vec3(0.0f)) {
+            // glTF emission is factor x texture. Without emissive textures, the factor alone
+            // (often 1, 1, 1) would paint the whole object white: drop the emission instead.
+            diag.warn(path + "/emissiveTexture",
+                      "emissive textures are not supported; emission ignored");
+            mat.emissive = glm::vec3(0.0f);
+        }
         if (const tinygltf::Value* e = extension(m.extensions, "KHR_materials_emissive_strength")) {
             // Capped so the product stays finite in float.
             mat.emissive *=

@@ -314,6 +314,9 @@ Result<void> Context::create_device() {
     features.pNext = &f13;
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.fillModeNonSolid = supported.fillModeNonSolid;
+    // Blended objects blend their colour target only while writing normal and id targets.
+    features.features.independentBlend = supported.independentBlend;
+    m_independent_blend = supported.independentBlend == VK_TRUE;
 
     std::vector<const char*> extensions;
     if (m_surface != VK_NULL_HANDLE) {

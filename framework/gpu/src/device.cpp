@@ -430,7 +430,10 @@ Result<SamplerId> Device::create_sampler(const SamplerDesc& desc) {
     info.maxLod = VK_LOD_CLAMP_NONE;
     VkPhysicalDeviceFeatures features{};
     vkGetPhysicalDeviceFeatures(d.context->physical(), &features);
-    if (desc.max_anisotropy > 1.0f && features.samplerAnisotropy == VK_TRUE) {
+    // lavapipe filters anisotropically in software, over 100x slower than trilinear (a
+    // textured 640x360 frame took minutes): CPU devices get trilinear filtering.
+    if (desc.max_anisotropy > 1.0f && features.samplerAnisotropy == VK_TRUE &&
+        !d.context->is_cpu_device()) {
         info.anisotropyEnable = VK_TRUE;
         info.maxAnisotropy =
             std::min(desc.max_anisotropy, d.context->properties().limits.maxSamplerAnisotropy);

@@ -256,7 +256,10 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
         b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                            VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
         const bool integer = desc.color_formats[i] == Format::R32Uint;
-        if (desc.blend[i] != BlendMode::Opaque && !integer) {
+        // Without independentBlend every attachment must blend alike: such a device draws
+        // blended objects opaque rather than failing.
+        const bool can_blend = d.context->independent_blend() || desc.color_count == 1;
+        if (desc.blend[i] != BlendMode::Opaque && !integer && can_blend) {
             b.blendEnable = VK_TRUE;
             b.srcColorBlendFactor =
                 desc.blend[i] == BlendMode::Alpha ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;

@@ -19,6 +19,9 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     d.blend = {blend ? gpu::BlendMode::Alpha : gpu::BlendMode::Opaque, gpu::BlendMode::Opaque,
                gpu::BlendMode::Opaque, gpu::BlendMode::Opaque};
     d.depth_format = targets.depth;
+    if ((key.flags & KEY_ALPHA_MASK) != 0) {
+        d.spec_constants.push_back({SPEC_ALPHA_MASK, 1u});
+    }
     return d;
 }
 

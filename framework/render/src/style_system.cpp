@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace ink::render {
@@ -75,7 +76,9 @@ ObjectData object_data(const scene::Style& style, const scene::Outline* outline,
     if (mesh.has_uv) {
         flags |= OBJECT_HAS_UV;
     }
-    o.ids = {id, flags, 0u, 0u};
+    std::uint32_t cutoff = 0;
+    std::memcpy(&cutoff, &m.alpha_cutoff, sizeof(cutoff));
+    o.ids = {id, flags, cutoff, 0u};
     return o;
 }
 
@@ -91,6 +94,8 @@ PipelineKey resolve_key(const scene::Style& style, const Renderer& renderer,
     }
     if (material.data.alpha_mode == scene::AlphaMode::Blend) {
         key.flags |= KEY_ALPHA_BLEND;
+    } else if (material.data.alpha_mode == scene::AlphaMode::Mask) {
+        key.flags |= KEY_ALPHA_MASK;
     }
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.
     if (glm::determinant(glm::mat3(world)) < 0.0f) {
@@ -134,6 +139,9 @@ std::vector<PipelineKey> collect_keys(ecs::World& world) {
     const scene::Style plain;
     world.view<const scene::WorldTransform, const scene::Renderable>().each(
         [&](ecs::Entity e, const scene::WorldTransform& wt, const scene::Renderable& r) {
+            if (!r.mesh.valid()) {
+                return;
+            }
             const scene::Style* style = world.try_get<scene::Style>(e);
             const PipelineKey key =
                 resolve_key(style != nullptr ? *style : plain, *renderer, r, wt.matrix);
@@ -158,7 +166,7 @@ void prepare_frame(ecs::World& world) {
     bool any = false;
     world.view<const scene::WorldTransform, const scene::Renderable>().each(
         [&](const scene::WorldTransform& wt, const scene::Renderable& r) {
-            if (!r.visible) {
+            if (!r.visible || !r.mesh.valid()) {
                 return;
             }
             const MeshInfo& mesh = renderer->mesh(r.mesh);
@@ -206,7 +214,7 @@ void prepare_frame(ecs::World& world) {
     const scene::Style plain;
     world.view<const scene::WorldTransform, const scene::Renderable>().each(
         [&](ecs::Entity e, const scene::WorldTransform& wt, const scene::Renderable& r) {
-            if (!r.visible) {
+            if (!r.visible || !r.mesh.valid()) {
                 return;
             }
             const MeshInfo& mesh = renderer->mesh(r.mesh);

@@ -23,6 +23,6 @@ target_include_directories(assets_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/
 # One child process per corpus file (fork), so these run alone in their own executable.
 ink_add_test(assets_corpus_tests
     SOURCES corpus_test.cpp
-    LIBS ink::assets nlohmann_json::nlohmann_json
+    LIBS ink::assets ink::test_corpus nlohmann_json::nlohmann_json
     LABELS loader
     TIMEOUT 900)

@@ -5,6 +5,7 @@
 // exit code 2 through Error::exit_code()).
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/core/log.hpp>
+#include <ink/test/gltf_corpus.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,16 +31,14 @@ namespace {
 using namespace ink;
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::corpus_dir;
+using test::gltf_files;
+using test::must_be_refused;
+using test::must_load;
+using test::read_file;
 
 constexpr double DEADLINE_SECONDS = 10.0;
 constexpr long MEMORY_LIMIT_KB = 1024L * 1024L; // 1 GiB
-
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("INK_CORPUS_DIR")) {
-        return env;
-    }
-    return fs::path(INK_SOURCE_DIR) / ".." / "shared" / "corpus";
-}
 
 struct Outcome {
     enum class Kind { Loaded, Refused, Crashed, TimedOut } kind = Kind::Crashed;
@@ -157,18 +156,6 @@ Outcome load_isolated(const fs::path& file) {
     return outcome;
 }
 
-std::vector<fs::path> gltf_files(const fs::path& root) {
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-        const std::string ext = entry.path().extension().string();
-        if (entry.is_regular_file() && (ext == ".gltf" || ext == ".glb")) {
-            files.push_back(entry.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 // The universal rules: no crash, no hang, no memory blow-up; a refusal names the file.
 std::vector<std::string> check_universal(const fs::path& file, const Outcome& o) {
     std::vector<std::string> problems;
@@ -198,88 +185,6 @@ std::vector<std::string> check_universal(const fs::path& file, const Outcome& o)
         problems.push_back(name + ": peak memory " + std::to_string(o.max_rss_kb / 1024) + " MiB");
     }
     return problems;
-}
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The asset's JSON (the GLB JSON chunk for .glb), and whether it has a BIN chunk.
-json asset_json(const fs::path& path, bool& has_bin) {
-    const std::string bytes = read_file(path);
-    has_bin = false;
-    if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0) {
-        std::uint32_t length = 0;
-        std::memcpy(&length, bytes.data() + 12, 4);
-        if (20ull + length > bytes.size()) {
-            return json();
-        }
-        has_bin = bytes.size() >= 20ull + length + 8 &&
-                  bytes.compare(20 + length + 4, 4, "BIN\0", 4) == 0;
-        return json::parse(bytes.substr(20, length), nullptr, false);
-    }
-    return json::parse(bytes, nullptr, false);
-}
-
-// Zero-error validator files must load when nothing is required and every buffer has bytes.
-bool must_load(const fs::path& asset) {
-    bool has_bin = false;
-    const json doc = asset_json(asset, has_bin);
-    if (!doc.is_object()) {
-        return false;
-    }
-    if (doc.contains("extensionsRequired") && !doc["extensionsRequired"].empty()) {
-        return false;
-    }
-    const bool glb = asset.extension() == ".glb";
-    const json buffers = doc.value("buffers", json::array());
-    for (std::size_t i = 0; i < buffers.size(); ++i) {
-        const json& buffer = buffers[i];
-        if (!buffer.is_object()) {
-            return false;
-        }
-        if (!buffer.contains("uri")) {
-            if (!glb || i != 0 || !has_bin) {
-                return false;
-            }
-        } else if (!buffer["uri"].is_string()) {
-            return false;
-        } else {
-            const std::string uri = buffer["uri"];
-            if (!uri.starts_with("data:") && !fs::is_regular_file(asset.parent_path() / uri)) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
-
-// The validator codes whose files the issue says must be refused (exit code 2).
-bool must_be_refused(const std::string& code) {
-    static constexpr std::array<std::string_view, 15> LISTED = {
-        "INVALID_JSON",
-        "ACCESSOR_INDEX_OOB",
-        "ACCESSOR_TOO_LONG",
-        "ACCESSOR_SMALL_BYTESTRIDE",
-        "ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE",
-        "BUFFER_VIEW_TOO_LONG",
-        "BUFFER_VIEW_INVALID_BYTE_STRIDE",
-        "BUFFER_VIEW_TOO_BIG_BYTE_STRIDE",
-        "BUFFER_BYTE_LENGTH_MISMATCH",
-        "NODE_LOOP",
-        "MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT",
-        "MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT",
-        "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT",
-        "UNKNOWN_ASSET_MAJOR_VERSION",
-        "GLB_", // any GLB_* code
-    };
-    for (std::string_view listed : LISTED) {
-        if (listed == "GLB_" ? code.starts_with(listed) : code == listed) {
-            return true;
-        }
-    }
-    return false;
 }
 
 void print_summary(const std::string& what, std::size_t files, std::size_t loaded,

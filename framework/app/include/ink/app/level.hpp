@@ -30,6 +30,15 @@ struct LevelInfo {
 /// and what is wrong ("demo.json: /objects/2/mesh: unknown mesh 'teapot'").
 Result<LevelInfo> load_level(App& app, const std::filesystem::path& path);
 
+/// Loads a glTF 2.0 model (.gltf or .glb) into the app: validates it (docs/assets.md),
+/// uploads its meshes, materials and textures, and imports its default scene into the world
+/// (nodes, cameras, KHR_lights_punctual lights, per-node Inkwell styles from extras).
+/// A scene with nothing to draw loads, with a warning.
+Result<LevelInfo> load_model(App& app, const std::filesystem::path& path);
+
+/// load_level for .json, load_model for .gltf / .glb; other extensions are an error.
+Result<LevelInfo> load_scene_file(App& app, const std::filesystem::path& path);
+
 /// The level scripts/run and the capture tool use when none is given.
 std::filesystem::path default_level_path();
 

@@ -21,6 +21,7 @@ enum PipelineFlags : std::uint8_t {
     KEY_FRONT_CLOCKWISE = 1u << 0, ///< negative-determinant transform: winding flipped
     KEY_DOUBLE_SIDED = 1u << 1,    ///< no culling
     KEY_ALPHA_BLEND = 1u << 2,     ///< blended (drawn after opaque objects)
+    KEY_ALPHA_MASK = 1u << 3,      ///< alpha tested against the material's cutoff
 };
 
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.

@@ -36,8 +36,12 @@ class StyleProgram {
                                                        const SceneTargets& targets) const = 0;
 };
 
+/// Specialisation constant id of surface.glsl's ALPHA_MASK (alpha-tested materials).
+inline constexpr std::uint32_t SPEC_ALPHA_MASK = 10;
+
 /// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
-/// depth, the four targets); styles then set their shaders and constants.
+/// depth, the four targets, the alpha-mask constant); styles then set their shaders and
+/// constants.
 gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets);
 
 /// Registered styles and the pipelines made for them.

@@ -67,6 +67,8 @@ class Context {
     /// Nanoseconds per timestamp tick.
     [[nodiscard]] float timestamp_period() const { return m_properties.limits.timestampPeriod; }
 
+    /// Whether attachments of one pipeline may blend differently (independentBlend).
+    [[nodiscard]] bool independent_blend() const { return m_independent_blend; }
     [[nodiscard]] bool validation_enabled() const { return m_messenger != VK_NULL_HANDLE; }
     /// Validation warnings and errors received so far.
     [[nodiscard]] ValidationCounts validation_counts() const;
@@ -102,6 +104,7 @@ class Context {
     VkPhysicalDeviceProperties m_properties{};
     std::string m_driver_info;
     bool m_debug_utils = false;
+    bool m_independent_blend = false;
     PFN_vkSetDebugUtilsObjectNameEXT m_set_name = nullptr;
     std::atomic<std::uint32_t> m_errors{0};
     std::atomic<std::uint32_t> m_warnings{0};
