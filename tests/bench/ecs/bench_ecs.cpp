@@ -105,7 +105,7 @@ void view_2_shuffled(benchmark::State& state) {
 BENCHMARK(view_2_shuffled)->Unit(benchmark::kMillisecond);
 
 // Baseline for view_2: the same loop over two plain arrays (no entities, no lookups, no ticks),
-// so docs/perf-ecs.md can give view_2 as a ratio of what the memory system allows.
+// so docs/perf.md can give view_2 as a ratio of what the memory system allows.
 void baseline_arrays_2(benchmark::State& state) {
     std::vector<Position> positions(static_cast<std::size_t>(ENTITIES));
     std::vector<Velocity> velocities(static_cast<std::size_t>(ENTITIES),
