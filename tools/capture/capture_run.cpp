@@ -8,6 +8,7 @@
 #include <ink/core/malloc_tuning.hpp>
 #include <ink/render/camera.hpp>
 #include <ink/scene/components.hpp>
+#include <ink/scene/hierarchy.hpp>
 #include <ink/timing/frame_summary.hpp>
 
 #include <glm/gtc/quaternion.hpp>
@@ -137,21 +138,28 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
 
     const std::filesystem::path scene_path =
         opt.scene.empty() ? app::default_level_path() : std::filesystem::path(opt.scene);
-    auto level = app::load_level(app, scene_path);
+    auto level = app::load_scene_file(app, scene_path);
     if (!level) {
         return level.error();
     }
     ecs::World& world = app.world();
     std::vector<ecs::Entity> renderables;
-    std::optional<ecs::Entity> camera;
-    for (const ecs::Entity e : level->entities) {
-        if (world.has<scene::Renderable>(e)) {
+    world.view<const scene::Renderable>().each([&](ecs::Entity e, const scene::Renderable& r) {
+        if (r.mesh.valid()) {
             renderables.push_back(e);
         }
-        if (!camera && world.has<scene::Camera>(e)) {
+    });
+    // The orbit moves the camera's own Transform in world space, so it takes the scene's camera
+    // only when that has no parent (level files); a glTF camera inside the node tree is switched
+    // off and the capture places its own.
+    std::optional<ecs::Entity> camera;
+    world.view<scene::Camera>().each([&](ecs::Entity e, scene::Camera& c) {
+        if (!camera && c.active && !world.has<scene::Parent>(e)) {
             camera = e;
+        } else {
+            c.active = false;
         }
-    }
+    });
     result.scene = {scene_path.string(), level->name, level->triangles, renderables.size()};
 
     // The camera moves and the scene time is pinned from the path frame alone, so frame i looks

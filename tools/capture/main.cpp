@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
                  "--out DIR. Prints the path of report.html.",
                  TOOL};
     app.add_option("--scene", opt.scene,
-                   "level file (default: " + ink::app::default_level_path().string() + ")");
+                   "scene: a level (.json) or glTF 2.0 (.gltf, .glb) (default: " +
+                       ink::app::default_level_path().string() + ")");
     app.add_option("--styles", opt.styles,
                    "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
         ->capture_default_str();
