@@ -2,8 +2,8 @@
 // Helpers shared by the inkwell-capture tests: run the binary, read its files.
 #include <ink/render/style_library.hpp>
 #include <ink/styles/builtin.hpp>
-
-#include <OpenImageIO/imageio.h>
+#include <ink/test/rgba_image.hpp>
+#include <ink/test/tool_process.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -36,28 +36,14 @@ inline fs::path fresh_dir(const std::string& name) {
 /// Runs the tool with `args`; stdout and stderr go to separate strings. Returns the exit code.
 inline int run_tool(const std::string& args, std::string* out = nullptr,
                     std::string* err = nullptr) {
-    static int counter = 0;
-    const fs::path base =
-        fs::temp_directory_path() /
-        ("inkwell-capture-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    const std::string cmd =
-        TOOL.string() + " " + args + " >" + base.string() + ".out 2>" + base.string() + ".err";
-    const int status = std::system(cmd.c_str());
-    auto slurp = [](const fs::path& p) {
-        std::ifstream in(p, std::ios::binary);
-        std::ostringstream s;
-        s << in.rdbuf();
-        return s.str();
-    };
+    const test::ToolResult r = test::run_tool(TOOL, args);
     if (out != nullptr) {
-        *out = slurp(base.string() + ".out");
+        *out = r.out;
     }
     if (err != nullptr) {
-        *err = slurp(base.string() + ".err");
+        *err = r.err;
     }
-    fs::remove(base.string() + ".out");
-    fs::remove(base.string() + ".err");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r.code;
 }
 
 /// The whole file as bytes.
@@ -69,32 +55,10 @@ inline std::string read_bytes(const fs::path& path) {
 }
 
 /// An 8-bit RGBA image read with OpenImageIO (empty when unreadable).
-struct Image {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
-};
+using Image = test::RgbaImage;
 
 inline Image load_png(const fs::path& path) {
-    Image img;
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) {
-        return img;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    img.width = spec.width;
-    img.height = spec.height;
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(img.width) * img.height *
-                                     spec.nchannels);
-    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-    in->close();
-    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4, 255);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(img.width) * img.height; ++i) {
-        for (int c = 0; c < std::min(spec.nchannels, 4); ++c) {
-            img.rgba[i * 4 + c] = pixels[i * spec.nchannels + c];
-        }
-    }
-    return img;
+    return test::load_rgba(path);
 }
 
 /// Three registered styles including plain (fewer if fewer are registered).

@@ -2,16 +2,14 @@
 // lists are refused with exit code 2, the valid ones render with exit code 0, and the real models
 // (../shared/corpus/models, Debian's assimp glTF2 samples) give pictures that show the model.
 #include <ink/test/gltf_corpus.hpp>
+#include <ink/test/rgba_image.hpp>
+#include <ink/test/tool_process.hpp>
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -20,33 +18,17 @@ namespace {
 namespace fs = std::filesystem;
 using ink::test::Expectation;
 
-const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-render";
+const fs::path TOOL = ink::test::tool_path("inkwell-render");
 
-struct ToolRun {
-    int code = -1;
-    std::string output;
-    double seconds = 0;
-};
-
-ToolRun render(const fs::path& scene, const fs::path& out, const std::string& size = "48 32") {
-    static int calls = 0;
-    const fs::path log =
-        fs::temp_directory_path() /
-        ("inkwell-corpus-" + std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".log");
+ink::test::ToolResult render(const fs::path& scene, const fs::path& out,
+                             const std::string& size = "48 32") {
     const auto space = size.find(' ');
     // The tool must return by itself within 10 s; `timeout` only turns a hang into a failure.
-    const std::string cmd = "INK_LOG_LEVEL=warn timeout -s KILL 20 " + TOOL.string() +
-                            " --scene '" + scene.string() + "' --width " + size.substr(0, space) +
-                            " --height " + size.substr(space + 1) + " --out '" + out.string() +
-                            "' >" + log.string() + " 2>&1";
-    const auto start = std::chrono::steady_clock::now();
-    const int status = std::system(cmd.c_str());
-    ToolRun r;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.output = ink::test::read_file(log);
-    fs::remove(log);
-    return r;
+    return ink::test::run_tool("timeout",
+                               "-s KILL 20 " + TOOL.string() + " --scene '" + scene.string() +
+                                   "' --width " + size.substr(0, space) + " --height " +
+                                   size.substr(space + 1) + " --out '" + out.string() + "'",
+                               "INK_LOG_LEVEL=warn");
 }
 
 fs::path temp_png(const std::string& tag) {
@@ -68,15 +50,15 @@ void validator_files(Expectation wanted) {
         }
         ++checked;
         fs::remove(out);
-        const ToolRun r = render(asset, out);
+        const ink::test::ToolResult r = render(asset, out);
         if (wanted == Expectation::Refuse) {
-            EXPECT_EQ(r.code, 2) << asset << " (" << codes << "): " << r.output;
+            EXPECT_EQ(r.code, 2) << asset << " (" << codes << "): " << r.all();
             EXPECT_FALSE(fs::exists(out)) << asset << ": a refused scene writes no image";
             // One line naming the file.
-            EXPECT_NE(r.output.find(asset.filename().string()), std::string::npos)
-                << asset << ": " << r.output;
+            EXPECT_NE(r.all().find(asset.filename().string()), std::string::npos)
+                << asset << ": " << r.all();
         } else {
-            EXPECT_EQ(r.code, 0) << asset << ": " << r.output;
+            EXPECT_EQ(r.code, 0) << asset << ": " << r.all();
             EXPECT_TRUE(fs::exists(out)) << asset;
         }
         EXPECT_LT(r.seconds, 10.0) << asset << " took " << r.seconds << " s";
@@ -96,12 +78,9 @@ TEST(RenderCorpus, ValidValidatorFilesRenderWithZero) {
 // A picture shows the model: enough pixels differ from the background and they are not all
 // one colour.
 void expect_shows_model(const fs::path& model, const fs::path& png) {
-    auto in = OIIO::ImageInput::open(png.string());
-    ASSERT_TRUE(in) << model << ": no image";
-    const OIIO::ImageSpec spec = in->spec();
-    std::vector<std::uint8_t> px(static_cast<std::size_t>(spec.width) * spec.height * 4);
-    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data());
-    in->close();
+    const ink::test::RgbaImage img = ink::test::load_rgba(png);
+    ASSERT_GT(img.width, 0) << model << ": no image";
+    const std::vector<std::uint8_t>& px = img.rgba;
     std::size_t covered = 0;
     std::set<std::uint32_t> colours;
     for (std::size_t i = 0; i < px.size(); i += 4) {
@@ -124,8 +103,8 @@ TEST(RenderCorpus, RealModelsRenderPicturesThatShowThem) {
     for (const fs::path& model : ink::test::gltf_files(root)) {
         ++models;
         const fs::path out = temp_png("model");
-        const ToolRun r = render(model, out, "320 180");
-        EXPECT_EQ(r.code, 0) << model << ": " << r.output;
+        const ink::test::ToolResult r = render(model, out, "320 180");
+        EXPECT_EQ(r.code, 0) << model << ": " << r.all();
         if (r.code == 0) {
             expect_shows_model(model, out);
         }
@@ -143,14 +122,13 @@ TEST(RenderCorpus, AssimpSampleModelsRenderPicturesThatShowThemOrAreRefused) {
     for (const fs::path& model : ink::test::gltf_files(root)) {
         const fs::path out = temp_png("assimp");
         fs::remove(out);
-        const ToolRun r = render(model, out, "160 90");
+        const ink::test::ToolResult r = render(model, out, "160 90");
         // Broken samples (IndexOutOfRange, SchemaFailures, Draco, ...) are refused with 2;
         // nothing may crash, hang or exit with anything else.
-        EXPECT_TRUE(r.code == 0 || r.code == 2)
-            << model << " exited " << r.code << ": " << r.output;
+        EXPECT_TRUE(r.code == 0 || r.code == 2) << model << " exited " << r.code << ": " << r.all();
         // A valid file with nothing drawable (points and lines only, no scene nodes, every
         // primitive dropped for NaN) renders the background and says so; the others show.
-        if (r.code == 0 && r.output.find("draws nothing") == std::string::npos) {
+        if (r.code == 0 && r.all().find("draws nothing") == std::string::npos) {
             ++rendered;
             expect_shows_model(model, out);
         }

@@ -1,12 +1,13 @@
 // End-to-end tests of inkwell-render: the binary as a user runs it, the PNG as a user sees it.
-#include <OpenImageIO/imageio.h>
+#include <ink/test/rgba_image.hpp>
+#include <ink/test/tool_process.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -14,54 +15,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-render";
+const fs::path TOOL = ink::test::tool_path("inkwell-render");
 
+// Runs the tool; `output` gets stdout and stderr together.
 int run(const std::string& args, std::string* output = nullptr) {
-    // One log per call: ctest runs the tests of this file in parallel processes.
-    static int calls = 0;
-    const fs::path log =
-        fs::temp_directory_path() / ("inkwell-render-test-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(++calls) + ".log");
-    const std::string cmd = TOOL.string() + " " + args + " >" + log.string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
+    const ink::test::ToolResult r = ink::test::run_tool(TOOL, args);
     if (output != nullptr) {
-        std::string text;
-        if (FILE* f = std::fopen(log.c_str(), "r")) {
-            char buf[4096];
-            std::size_t n;
-            while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) {
-                text.append(buf, n);
-            }
-            std::fclose(f);
-        }
-        *output = text;
+        *output = r.all();
     }
-    fs::remove(log);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r.code;
 }
 
-struct Image {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;
-    [[nodiscard]] const std::uint8_t* at(int x, int y) const {
-        return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
-    }
-};
+using Image = ink::test::RgbaImage;
 
 Image load(const fs::path& path) {
-    Image img;
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) {
-        return img;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    img.width = spec.width;
-    img.height = spec.height;
-    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
-    EXPECT_EQ(spec.nchannels, 4);
-    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, img.rgba.data());
-    in->close();
+    Image img = ink::test::load_rgba(path);
     return img;
 }
 
