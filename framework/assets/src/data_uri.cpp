@@ -27,19 +27,6 @@ int base64_value(char c) {
     return -1;
 }
 
-int hex(char c) {
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    return -1;
-}
-
 // Payload without its trailing '=' padding, or nullopt if padding is malformed.
 std::optional<std::string_view> strip_padding(std::string_view payload) {
     std::size_t end = payload.size();
@@ -55,6 +42,19 @@ std::optional<std::string_view> strip_padding(std::string_view payload) {
 }
 
 } // namespace
+
+int hex_value(char c) {
+    if (c >= '0' && c <= '9') {
+        return c - '0';
+    }
+    if (c >= 'a' && c <= 'f') {
+        return c - 'a' + 10;
+    }
+    if (c >= 'A' && c <= 'F') {
+        return c - 'A' + 10;
+    }
+    return -1;
+}
 
 std::optional<DataUri> parse_data_uri(std::string_view uri) {
     if (uri.size() < 5) {
@@ -94,8 +94,8 @@ std::optional<std::uint64_t> decoded_size(const DataUri& uri) {
     std::uint64_t size = 0;
     for (std::size_t i = 0; i < uri.payload.size(); ++i, ++size) {
         if (uri.payload[i] == '%') {
-            if (i + 2 >= uri.payload.size() || hex(uri.payload[i + 1]) < 0 ||
-                hex(uri.payload[i + 2]) < 0) {
+            if (i + 2 >= uri.payload.size() || hex_value(uri.payload[i + 1]) < 0 ||
+                hex_value(uri.payload[i + 2]) < 0) {
                 return std::nullopt;
             }
             i += 2;
@@ -135,8 +135,8 @@ std::optional<std::vector<unsigned char>> decode(const DataUri& uri) {
     }
     for (std::size_t i = 0; i < uri.payload.size(); ++i) {
         if (uri.payload[i] == '%') {
-            out.push_back(
-                static_cast<unsigned char>(hex(uri.payload[i + 1]) * 16 + hex(uri.payload[i + 2])));
+            out.push_back(static_cast<unsigned char>(hex_value(uri.payload[i + 1]) * 16 +
+                                                     hex_value(uri.payload[i + 2])));
             i += 2;
         } else {
             out.push_back(static_cast<unsigned char>(uri.payload[i]));

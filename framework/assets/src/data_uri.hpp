@@ -11,6 +11,9 @@
 
 namespace ink::assets::detail {
 
+/// The value of a hex digit (either case); -1 for any other character.
+int hex_value(char c);
+
 /// The parts of a data: URI.
 struct DataUri {
     std::string_view media_type; ///< may be empty

@@ -1,5 +1,7 @@
 #include "safe_fs.hpp"
 
+#include "data_uri.hpp"
+
 #include <climits>
 
 #include <cerrno>
@@ -12,19 +14,6 @@
 
 namespace ink::assets::detail {
 namespace {
-
-int hex_value(char c) {
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    return -1;
-}
 
 // realpath(3) without a fixed-size buffer; empty on failure with errno set.
 std::string real_path(const std::string& path) {
