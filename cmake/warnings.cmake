@@ -6,4 +6,9 @@ function(ink_target_warnings target)
         -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
         -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Wno-restrict
         -Werror)
+    # GCC's flow analysis sees through ASan's instrumentation badly and reports
+    # -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function); its manual warns of this.
+    if(INK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
 endfunction()

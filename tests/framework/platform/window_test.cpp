@@ -1,13 +1,8 @@
 // Window test (run under Xvfb by scripts/test): a real GLFW window with a swapchain renders 60
 // frames, is resized to 640x360, minimised and restored, renders 60 more, with validation on.
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/presenter.hpp>
 #include <ink/gpu/vulkan/context.hpp>
-#include <ink/platform/window.hpp>
 #include <ink/render/camera.hpp>
-#include <ink/render/procedural.hpp>
-#include <ink/render/renderer.hpp>
-#include <ink/styles/builtin.hpp>
+#include <ink/test/window_scene.hpp>
 
 #include <gtest/gtest.h>
 
@@ -61,50 +56,30 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
     WindowManager wm;
     const auto before = gpu::Context::process_validation_counts().total();
     {
-        auto window = platform::Window::create({"inkwell window test", 1280, 720, true, true});
-        ASSERT_TRUE(window) << window.error().message;
-        gpu::DeviceOptions options;
-        options.validation = true;
-        options.pipeline_cache = "none";
-        auto device = gpu::Device::create_windowed((*window)->native_handle(), options);
-        ASSERT_TRUE(device) << device.error().message;
-        platform::Window& win = **window;
-        auto presenter = gpu::SwapchainPresenter::create(
-            **device,
-            [&] {
-                return gpu::Extent{win.framebuffer_width(), win.framebuffer_height()};
-            },
-            true);
-        ASSERT_TRUE(presenter) << presenter.error().message;
-
-        render::StyleLibrary styles;
-        styles::register_builtin_styles(styles);
-        render::Renderer renderer(**device, styles);
-        const scene::MeshData mesh = render::make_torus();
-        auto mesh_handle = renderer.add_mesh(mesh);
-        ASSERT_TRUE(mesh_handle);
-        ASSERT_TRUE(renderer.finish_uploads());
-        render::DrawList draws;
         render::ObjectData object;
         object.base_color = {0.8f, 0.4f, 0.2f, 1.0f};
         object.ids = {1u, 0u, 0u, 0u};
-        render::DrawItem item;
-        item.mesh = *mesh_handle;
-        item.material = renderer.default_material();
-        item.object = draws.add_object(object);
-        draws.items.push_back(item);
+        auto created =
+            test::WindowScene::create({"inkwell window test", 1280, 720, true, true}, object);
+        ASSERT_TRUE(created) << created.error().message;
+        test::WindowScene& ws = **created;
+        platform::Window& win = *ws.window;
+        gpu::Device& gpu = *ws.device;
+        gpu::SwapchainPresenter& presenter = *ws.presenter;
+        render::Renderer& renderer = *ws.renderer;
+        render::StyleLibrary& styles = ws.styles;
+        const scene::MeshData& mesh = ws.mesh;
+        const render::DrawList& draws = ws.draws;
+        const render::DrawItem& item = ws.item;
         render::GpuLight light;
         light.position = {-3.0f, 4.0f, 5.0f, 1.0f};
         light.diffuse = {1.0f, 1.0f, 1.0f, 10000.0f};
-        const render::PipelineKey keys[] = {item.key};
-        ASSERT_TRUE(styles.prewarm(**device, keys));
-        styles.freeze();
 
         auto frame = [&](Frames& count) {
             win.poll();
-            auto cmd = (*device)->begin_frame();
+            auto cmd = gpu.begin_frame();
             ASSERT_TRUE(cmd) << cmd.error().message;
-            auto target = (*presenter)->acquire();
+            auto target = presenter.acquire();
             ASSERT_TRUE(target) << target.error().message;
             if (!*target || win.minimized()) {
                 if (*target) {
@@ -113,9 +88,9 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
                     input.draws = &draws;
                     input.view = render::frame_bounds(mesh.bounds_min, mesh.bounds_max, 1.0f);
                     ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
-                    ASSERT_TRUE((*presenter)->present());
+                    ASSERT_TRUE(presenter.present());
                 } else {
-                    (*device)->abandon_frame();
+                    gpu.abandon_frame();
                 }
                 ++count.skipped;
                 return;
@@ -128,7 +103,7 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
                 render::frame_bounds(mesh.bounds_min, mesh.bounds_max,
                                      static_cast<float>(e.width) / static_cast<float>(e.height));
             ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
-            auto presented = (*presenter)->present();
+            auto presented = presenter.present();
             ASSERT_TRUE(presented) << presented.error().message;
             ++count.drawn;
         };
@@ -138,17 +113,17 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
             frame(first);
             ASSERT_LT(first.skipped, 100);
         }
-        EXPECT_EQ((*presenter)->extent(), (gpu::Extent{1280, 720}));
+        EXPECT_EQ(presenter.extent(), (gpu::Extent{1280, 720}));
 
-        const auto generation = (*presenter)->generation();
+        const auto generation = presenter.generation();
         win.set_size(640, 360);
-        for (int i = 0; i < 200 && (*presenter)->extent() != gpu::Extent{640, 360}; ++i) {
+        for (int i = 0; i < 200 && presenter.extent() != gpu::Extent{640, 360}; ++i) {
             Frames resize;
             frame(resize);
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
-        EXPECT_EQ((*presenter)->extent(), (gpu::Extent{640, 360}));
-        EXPECT_GT((*presenter)->generation(), generation) << "swapchain recreated on resize";
+        EXPECT_EQ(presenter.extent(), (gpu::Extent{640, 360}));
+        EXPECT_GT(presenter.generation(), generation) << "swapchain recreated on resize";
 
         win.minimize();
         Frames minimised;
@@ -165,7 +140,7 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
             frame(second);
             ASSERT_LT(i, 1000) << "window did not come back after restore";
         }
-        EXPECT_EQ(styles.pipeline(**device, item.key).ok(), true);
+        EXPECT_EQ(styles.pipeline(gpu, item.key).ok(), true);
     }
     EXPECT_EQ(gpu::Context::process_validation_counts().total(), before)
         << "validation messages during the window test (see log)";

@@ -13,6 +13,6 @@ ink_add_test(render_gpu_tests
 
 ink_add_test(render_window_tests
     SOURCES hud_window_test.cpp
-    LIBS ink::platform ink::render ink::styles ink::gpu Vulkan::Vulkan
+    LIBS ink::platform ink::render ink::styles ink::test_support
     LABELS window
     TIMEOUT 300)

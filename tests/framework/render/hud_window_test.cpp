@@ -1,15 +1,10 @@
 // The HUD in window frames (run under Xvfb by scripts/test): a swapchain (usually an sRGB
 // format) with the HUD and the profiler on for 60 frames, validation on, nothing compiled mid-run.
-#include <ink/gpu/device.hpp>
-#include <ink/gpu/presenter.hpp>
 #include <ink/gpu/vulkan/context.hpp>
-#include <ink/platform/window.hpp>
 #include <ink/render/camera.hpp>
 #include <ink/render/frame_profiler.hpp>
 #include <ink/render/hud.hpp>
-#include <ink/render/procedural.hpp>
-#include <ink/render/renderer.hpp>
-#include <ink/styles/builtin.hpp>
+#include <ink/test/window_scene.hpp>
 #include <ink/timing/clock.hpp>
 
 #include <gtest/gtest.h>
@@ -24,43 +19,19 @@ TEST(HudWindow, DrawsInSwapchainFramesWithoutValidationMessages) {
     }
     const auto before = gpu::Context::process_validation_counts().total();
     {
-        auto window = platform::Window::create({"inkwell hud test", 1280, 720, false, true});
-        ASSERT_TRUE(window) << window.error().message;
-        platform::Window& win = **window;
-        gpu::DeviceOptions options;
-        options.validation = true;
-        options.pipeline_cache = "none";
-        auto device = gpu::Device::create_windowed(win.native_handle(), options);
-        ASSERT_TRUE(device) << device.error().message;
-        gpu::Device& gpu = **device;
-        auto presenter = gpu::SwapchainPresenter::create(
-            gpu,
-            [&] {
-                return gpu::Extent{win.framebuffer_width(), win.framebuffer_height()};
-            },
-            true);
-        ASSERT_TRUE(presenter) << presenter.error().message;
-
-        render::StyleLibrary styles;
-        styles::register_builtin_styles(styles);
-        render::Renderer renderer(gpu, styles);
-        const scene::MeshData mesh = render::make_torus();
-        auto mesh_handle = renderer.add_mesh(mesh);
-        ASSERT_TRUE(mesh_handle);
-        ASSERT_TRUE(renderer.finish_uploads());
-        render::DrawList draws;
-        render::DrawItem item;
-        item.mesh = *mesh_handle;
-        item.material = renderer.default_material();
-        item.object = draws.add_object({});
-        draws.items.push_back(item);
-        const render::PipelineKey keys[] = {item.key};
-        ASSERT_TRUE(styles.prewarm(gpu, keys));
-        styles.freeze();
+        auto created = test::WindowScene::create({"inkwell hud test", 1280, 720, false, true}, {});
+        ASSERT_TRUE(created) << created.error().message;
+        test::WindowScene& ws = **created;
+        platform::Window& win = *ws.window;
+        gpu::Device& gpu = *ws.device;
+        gpu::SwapchainPresenter& presenter = *ws.presenter;
+        render::Renderer& renderer = *ws.renderer;
+        const scene::MeshData& mesh = ws.mesh;
+        const render::DrawList& draws = ws.draws;
 
         auto hud = render::Hud::create(gpu);
         ASSERT_TRUE(hud) << hud.error().message;
-        ASSERT_TRUE((*hud)->prepare((*presenter)->format()));
+        ASSERT_TRUE((*hud)->prepare(presenter.format()));
         (*hud)->set_styles({"plain"});
         renderer.set_overlay((*hud)->overlay());
         timing::SteadyClock clock;
@@ -75,7 +46,7 @@ TEST(HudWindow, DrawsInSwapchainFramesWithoutValidationMessages) {
             ASSERT_TRUE(cmd) << cmd.error().message;
             profiler.begin_frame(gpu);
             (*hud)->update(profiler);
-            auto target = (*presenter)->acquire();
+            auto target = presenter.acquire();
             ASSERT_TRUE(target) << target.error().message;
             if (!*target) {
                 gpu.abandon_frame();
@@ -89,7 +60,7 @@ TEST(HudWindow, DrawsInSwapchainFramesWithoutValidationMessages) {
                                               float(e.width) / float(e.height));
             ASSERT_TRUE(renderer.record(**cmd, input, (*target)->image));
             profiler.frame_recorded(renderer, **cmd);
-            ASSERT_TRUE((*presenter)->present());
+            ASSERT_TRUE(presenter.present());
             profiler.end_frame();
             if (drawn++ == 0) {
                 pipelines = gpu.pipelines_created();
