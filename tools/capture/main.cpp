@@ -8,6 +8,7 @@
 #include <ink/app/level.hpp>
 #include <ink/core/log.hpp>
 #include <ink/render/style_library.hpp>
+#include <ink/scene/style_names.hpp>
 #include <ink/styles/builtin.hpp>
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
@@ -65,8 +66,14 @@ ink::Result<std::vector<std::string>> parse_styles(const std::string& list) {
                               "--styles " + list + ": empty style name");
         }
         if (std::find(known.begin(), known.end(), name) == known.end()) {
-            return ink::error(ink::ErrorKind::InvalidInput, "--styles: unknown style '" + name +
-                                                                "' (all|" + join(known, "|") + ")");
+            const bool later = ink::scene::shading_model_named(name).has_value();
+            return ink::error(ink::ErrorKind::InvalidInput,
+                              "--styles: " +
+                                  (later ? "style '" + name +
+                                               "' is not built yet (hatching is a "
+                                               "later issue; built: "
+                                         : "unknown style '" + name + "' (") +
+                                  "all|" + join(known, "|") + ")");
         }
         if (std::find(out.begin(), out.end(), name) != out.end()) {
             return ink::error(ink::ErrorKind::InvalidInput,

@@ -100,7 +100,9 @@ int run(const Options& opt) {
         for (const auto& n : app.styles().names()) {
             known += (known.empty() ? "" : "|") + n;
         }
-        return ink::tools::fail(TOOL, "--style " + opt.style + ": unknown (" + known + ")");
+        const char* why =
+            model ? ": not built yet (hatching is a later issue; built: " : ": unknown (";
+        return ink::tools::fail(TOOL, "--style " + opt.style + why + known + ")");
     }
     app.world().resource<ink::render::FrameScene>().default_falloff_k = opt.falloff_k;
     if (!opt.scene.empty()) {

@@ -1,5 +1,6 @@
 #include <ink/core/log.hpp>
 #include <ink/render/style_library.hpp>
+#include <ink/scene/style_names.hpp>
 
 namespace ink::render {
 
@@ -59,8 +60,11 @@ Result<gpu::PipelineId> StyleLibrary::pipeline(gpu::Device& device, const Pipeli
     }
     const StyleProgram* program = find(key.shading());
     if (program == nullptr) {
-        return error(ErrorKind::InvalidInput,
-                     "no style registered for shading model " + std::to_string(key.model));
+        const std::string_view name = scene::shading_model_name(key.shading());
+        return error(
+            ErrorKind::InvalidInput,
+            "style '" + std::string(name) + "' is not built (no program registered" +
+                (name == "hatch" || name == "combined" ? "; hatching is a later issue)" : ")"));
     }
     if (m_frozen) {
         // Never compile inside the frame: draw with the nearest prewarmed pipeline - the same

@@ -356,6 +356,13 @@ TEST_F(CaptureToolErrors, UnknownStyle) {
     EXPECT_FALSE(fs::exists(dir)) << "checked before anything is created";
 }
 
+TEST_F(CaptureToolErrors, StyleNotBuiltYet) {
+    const fs::path dir = scratch("err-hatch") / "out";
+    expect_error("--styles plain,hatch --frames 1 --out " + dir.string(),
+                 "style 'hatch' is not built yet", dir);
+    EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST_F(CaptureToolErrors, MissingScene) {
     const fs::path dir = scratch("err-scene") / "out";
     expect_error("--scene /nonexistent/level.json --frames 1 --out " + dir.string(),

@@ -6,7 +6,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -100,6 +104,9 @@ TEST(RenderTool, BadArgumentsExitWithTwoAndOneLine) {
     EXPECT_EQ(run("--no-such-flag", &log), 2);
     EXPECT_EQ(run("--style no-such-style --out " + temp("x.png").string(), &log), 2);
     EXPECT_NE(log.find("no-such-style"), std::string::npos) << log;
+    // Styles the schema knows but no program draws yet say so, not "unknown".
+    EXPECT_EQ(run("--mesh sphere --style hatch --out " + temp("x.png").string(), &log), 2);
+    EXPECT_NE(log.find("hatch: not built yet"), std::string::npos) << log;
 }
 
 TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
@@ -139,6 +146,63 @@ TEST(RenderTool, EveryBuiltInMeshRenders) {
         }
         EXPECT_GT(covered, 160u * 90u / 30u) << mesh;
     }
+}
+
+// assets/scenes/style-mix.gltf styles each sphere in its node extras: plain, cel-rgb, cel-hsl,
+// cel-bands from left to right, on a plain ground. At 960x400 the columns left of x = 400 hold
+// the ground and the plain sphere only (the cel-rgb sphere starts near x = 415).
+TEST(RenderTool, SceneNodeExtrasMixStyles) {
+    const std::string scene = std::string(INK_SOURCE_DIR) + "/assets/scenes/style-mix.gltf";
+    const std::string size = " --width 960 --height 400 --validate --out ";
+    std::map<std::string, Image> images;
+    for (const std::string style : {"", "plain", "cel-rgb"}) {
+        const fs::path out = temp("style-mix-" + (style.empty() ? "own" : style) + ".png");
+        const std::string flag = style.empty() ? "" : " --style " + style;
+        std::string log;
+        ASSERT_EQ(run("--scene " + scene + flag + size + out.string(), &log), 0) << log;
+        images[style] = load(out);
+        ASSERT_EQ(images[style].width, 960);
+        fs::remove(out);
+    }
+    auto differing = [](const Image& a, const Image& b, int x_begin, int x_end) {
+        std::size_t n = 0;
+        for (int y = 0; y < a.height; ++y) {
+            for (int x = x_begin; x < x_end; ++x) {
+                n += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0 ? 1 : 0;
+            }
+        }
+        return n;
+    };
+    const Image& own = images[""];
+    std::size_t drawn_left = 0;
+    for (int y = 0; y < own.height; ++y) {
+        for (int x = 0; x < 400; ++x) {
+            drawn_left += own.at(x, y)[0] + own.at(x, y)[1] + own.at(x, y)[2] != 3 * 255 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(drawn_left, 2000u) << "the ground and the plain sphere are in the left columns";
+    EXPECT_EQ(differing(own, images["plain"], 0, 400), 0u) << "plain nodes stay plain";
+    EXPECT_GT(differing(own, images["plain"], 400, 960), 2000u) << "the cel nodes are not plain";
+    EXPECT_GT(differing(own, images["cel-rgb"], 400, 960), 2000u)
+        << "cel-hsl and cel-bands nodes are not cel-rgb";
+}
+
+// A scene whose extras name a style that is not built is refused with a clear error.
+TEST(RenderTool, SceneWithAStyleNotBuiltIsRefused) {
+    std::ifstream in(std::string(INK_SOURCE_DIR) + "/assets/scenes/style-mix.gltf");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "\"style\": \"cel-bands\"";
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), "\"style\": \"hatch\"");
+    const fs::path scene = temp("hatch.gltf");
+    std::ofstream(scene) << text;
+    const fs::path out = temp("hatch.png");
+    std::string log;
+    EXPECT_EQ(run("--scene " + scene.string() + " --out " + out.string(), &log), 2);
+    EXPECT_NE(log.find("style 'hatch' is not built"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove(scene);
 }
 
 } // namespace
