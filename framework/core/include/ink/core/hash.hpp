@@ -19,9 +19,12 @@ constexpr std::uint64_t hash_bytes(std::span<const std::byte> bytes,
     return h;
 }
 
-/// Hashes a trivially copyable value with no padding as its bytes.
+/// A type whose bytes are its value: trivially copyable, no padding.
 template <class T>
-    requires std::has_unique_object_representations_v<T>
+concept UniqueBytes = std::has_unique_object_representations_v<T>;
+
+/// Hashes a trivially copyable value with no padding as its bytes.
+template <UniqueBytes T>
 std::uint64_t hash_pod(const T& value, std::uint64_t seed = 0xcbf29ce484222325ull) {
     return hash_bytes(std::as_bytes(std::span<const T, 1>(&value, 1)), seed);
 }
