@@ -1,7 +1,6 @@
 #include <ink/core/log.hpp>
 #include <ink/core/paths.hpp>
 #include <ink/scene/style_names.hpp>
-#include <ink/styles/style_limits.hpp>
 #include <ink/styles/style_preset.hpp>
 
 #include <nlohmann/json.hpp>
@@ -23,7 +22,7 @@ constexpr std::array<std::string_view, 9> KNOWN_KEYS = {"name",       "descripti
                                                         "thresholds", "band_colors", "hatch_scale"};
 
 // The default Style's thresholds and band colours describe this many bands.
-constexpr int DEFAULT_PRESET_BANDS = DEFAULT_BANDS;
+constexpr int DEFAULT_PRESET_BANDS = scene::DEFAULT_BANDS;
 
 std::string model_list() {
     std::string out;
@@ -105,7 +104,7 @@ class PresetReader {
         }
         style.model = *named;
         if (m_root.contains("shades")) {
-            auto v = integer(m_root["shades"], "shades", 1, MAX_SHADES);
+            auto v = integer(m_root["shades"], "shades", 1, scene::MAX_SHADES);
             if (!v) {
                 return v.error();
             }

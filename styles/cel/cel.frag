@@ -31,10 +31,9 @@ void main() {
     if (CEL_MODE == CEL_BANDS) {
         float intensity = 1.0;
         if (!unlit) {
-            vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
             // Diffuse plus specular: a bright highlight lands in the top band, the classic toon
             // highlight. (Banding the diffuse term alone also ran 1.5x slower on lavapipe.)
-            LightSum light = gather_light(v_world_pos, n, view_dir);
+            LightSum light = surface_light(n);
             intensity = band_intensity(light.diffuse + light.specular);
         }
         // One load from the storage buffer, indexed by the band (a local array indexed per
@@ -48,13 +47,7 @@ void main() {
         }
     } else {
         // The same lit colour as plain.frag, then quantized on screen values.
-        vec3 linear = base.rgb;
-        if (!unlit) {
-            vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
-            LightSum light = gather_light(v_world_pos, n, view_dir);
-            linear = base.rgb * (light.diffuse + light.specular) + emissive.rgb;
-        }
-        vec3 lit = srgb_encode(linear);
+        vec3 lit = srgb_encode(surface_lit_color(base.rgb, n, emissive));
         float dark_floor = objects[v_object].style.y;
         if (CEL_MODE == CEL_RGB) {
             color = cel_rgb(lit, srgb_encode(base.rgb), SHADES, dark_floor);

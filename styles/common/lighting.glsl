@@ -1,6 +1,6 @@
 // The paper's lighting: per light, C_bright += DFO * (L_diff * diffuse + L_spec * specular +
 // L_amb) with the diffuse fall-off DFO = min(k / r^2, 1) (1 for directional lights), Lambert
-// diffuse and Phong specular. Needs frame.glsl. C++ reference: styles/common/lighting.hpp.
+// diffuse and Phong specular. Needs frame.glsl.
 #ifndef INK_LIGHTING_GLSL
 #define INK_LIGHTING_GLSL
 

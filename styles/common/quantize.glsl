@@ -50,5 +50,4 @@ int band_index(float intensity, vec4 thresholds, int bands) {
     return band;
 }
 
-// cel-bands: the encoded base colour times the colour (rgb) of the intensity's band.
 #endif

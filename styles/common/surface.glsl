@@ -1,5 +1,5 @@
-// Inputs every scene-pass fragment shader shares (from mesh.vert) and the surface base colour.
-// Needs frame.glsl and color.glsl.
+// Inputs every scene-pass fragment shader shares (from mesh.vert), the surface base colour and
+// the lit colour. Needs frame.glsl, color.glsl and lighting.glsl.
 #ifndef INK_SURFACE_GLSL
 #define INK_SURFACE_GLSL
 
@@ -43,6 +43,22 @@ void write_gbuffer(vec3 n) {
 vec3 surface_normal() {
     vec3 n = normalize(v_world_normal);
     return gl_FrontFacing ? n : -n;
+}
+
+// The paper's lighting at this fragment, seen from the camera.
+LightSum surface_light(vec3 n) {
+    vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
+    return gather_light(v_world_pos, n, view_dir);
+}
+
+// Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials
+// (emissive.w = 1, KHR_materials_unlit) keep their base colour.
+vec3 surface_lit_color(vec3 base, vec3 n, vec4 emissive) {
+    if (emissive.w > 0.5) {
+        return base;
+    }
+    LightSum light = surface_light(n);
+    return base * (light.diffuse + light.specular) + emissive.rgb;
 }
 
 #endif

@@ -10,15 +10,7 @@
 void main() {
     vec4 base = surface_base_color();
     vec3 n = surface_normal();
-    vec4 emissive = objects[v_object].emissive;
-    vec3 linear;
-    if (emissive.w > 0.5) {
-        linear = base.rgb; // KHR_materials_unlit
-    } else {
-        vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
-        LightSum light = gather_light(v_world_pos, n, view_dir);
-        linear = base.rgb * (light.diffuse + light.specular) + emissive.rgb;
-    }
+    vec3 linear = surface_lit_color(base.rgb, n, objects[v_object].emissive);
     o_color = vec4(srgb_encode(linear), base.a);
     write_gbuffer(n);
 }

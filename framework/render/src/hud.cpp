@@ -37,10 +37,6 @@ class ContextScope {
     ImGuiContext* m_previous;
 };
 
-bool is_srgb(gpu::Format f) {
-    return f == gpu::Format::RGBA8Srgb || f == gpu::Format::BGRA8Srgb;
-}
-
 [[gnu::format(printf, 1, 2)]] std::string sformat(const char* fmt, ...) {
     char buffer[256];
     va_list args;
@@ -53,11 +49,6 @@ bool is_srgb(gpu::Format f) {
 // "12.345" or "n/a" right-aligned in `width` columns.
 std::string ms_or_na(double ms, int width, int decimals) {
     return std::isfinite(ms) ? sformat("%*.*f", width, decimals, ms) : sformat("%*s", width, "n/a");
-}
-
-gpu::CommandStats minus(const gpu::CommandStats& a, const gpu::CommandStats& b) {
-    return {a.draws - b.draws, a.pipeline_binds - b.pipeline_binds,
-            a.descriptor_binds - b.descriptor_binds, a.triangles - b.triangles};
 }
 
 ImVec4 color_of(HudLineKind kind) {
@@ -291,7 +282,7 @@ Result<gpu::PipelineId> Hud::pipeline(gpu::Format output) {
     d.color_count = 1;
     d.color_formats[0] = output;
     d.blend[0] = gpu::BlendMode::Alpha;
-    d.spec_constants = {{0, is_srgb(output) ? 1u : 0u}};
+    d.spec_constants = {{0, gpu::is_srgb(output) ? 1u : 0u}};
     auto id = m_device.create_pipeline(d);
     if (!id) {
         return id.error();
@@ -328,22 +319,17 @@ void Hud::record(gpu::CommandList& commands, gpu::Extent extent, gpu::Format for
     if (!enabled || extent.width == 0 || extent.height == 0 || m_lines.empty()) {
         return;
     }
-    auto p = [&]() -> Result<gpu::PipelineId> {
-        for (const auto& [f, id] : m_pipelines) {
-            if (f == format) {
-                return id;
-            }
-        }
-        // A frame should never compile: say so once, then draw anyway.
-        if (!m_warned_format) {
-            log::warn("render",
-                      "HUD pipeline for output format {} created mid-frame; call "
-                      "Hud::prepare() at load (reported once)",
-                      gpu::format_name(format));
-            m_warned_format = true;
-        }
-        return pipeline(format);
-    }();
+    const bool prepared = std::any_of(m_pipelines.begin(), m_pipelines.end(),
+                                      [&](const auto& entry) { return entry.first == format; });
+    // A frame should never compile: say so once, then draw anyway.
+    if (!prepared && !m_warned_format) {
+        log::warn("render",
+                  "HUD pipeline for output format {} created mid-frame; call "
+                  "Hud::prepare() at load (reported once)",
+                  gpu::format_name(format));
+        m_warned_format = true;
+    }
+    auto p = pipeline(format);
     if (!p) {
         log::error("render", "HUD not drawn: {}", p.error().message);
         return;
@@ -352,7 +338,7 @@ void Hud::record(gpu::CommandList& commands, gpu::Extent extent, gpu::Format for
     layout(extent);
     const gpu::CommandStats before = commands.stats();
     draw(commands, extent, *p);
-    m_own = minus(commands.stats(), before);
+    m_own = commands.stats() - before;
 }
 
 void Hud::layout(gpu::Extent extent) {

@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ink::render {
+namespace {
 
+// Bounds of the generated vertices. render sits beside assets, not above it, so it cannot call
+// assets::compute_bounds.
 void compute_bounds(scene::MeshData& mesh) {
     if (mesh.vertices.empty()) {
         mesh.bounds_min = mesh.bounds_max = glm::vec3(0.0f);
@@ -21,6 +25,8 @@ void compute_bounds(scene::MeshData& mesh) {
     mesh.bounds_min = lo;
     mesh.bounds_max = hi;
 }
+
+} // namespace
 
 scene::MeshData make_sphere(float radius, int segments, int rings) {
     scene::MeshData m;

@@ -241,8 +241,7 @@ Result<gpu::PipelineId> Renderer::composite_pipeline(gpu::Format output) {
     d.depth_test = false;
     d.depth_write = false;
     d.color_formats[0] = output;
-    const bool srgb = output == gpu::Format::RGBA8Srgb || output == gpu::Format::BGRA8Srgb;
-    d.spec_constants = {{0, srgb ? 1u : 0u}};
+    d.spec_constants = {{0, gpu::is_srgb(output) ? 1u : 0u}};
     auto id = m_device.create_pipeline(d);
     if (!id) {
         return id.error();
@@ -314,11 +313,7 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameInput& input, gp
         cmd.draw_indexed(m.index_count, 1, 0, 0, item.object);
     }
     cmd.end_pass();
-    const gpu::CommandStats& after = cmd.stats();
-    m_scene_stats.draws = after.draws - before.draws;
-    m_scene_stats.pipeline_binds = after.pipeline_binds - before.pipeline_binds;
-    m_scene_stats.descriptor_binds = after.descriptor_binds - before.descriptor_binds;
-    m_scene_stats.triangles = after.triangles - before.triangles;
+    m_scene_stats = cmd.stats() - before;
     cmd.write_timestamp();
 
     // Composite into the output (swapchain image or offscreen target).

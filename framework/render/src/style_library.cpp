@@ -3,6 +3,18 @@
 #include <ink/scene/style_names.hpp>
 
 namespace ink::render {
+namespace {
+
+// The plain pipeline a key falls back to: same pass, flags and targets, no style fields.
+PipelineKey plain_fallback(PipelineKey key) {
+    key.model = static_cast<std::uint8_t>(scene::ShadingModel::Plain);
+    key.shades = 0;
+    key.bands = 0;
+    key.variant = 0;
+    return key;
+}
+
+} // namespace
 
 gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets) {
     gpu::PipelineDesc d;
@@ -82,12 +94,7 @@ Result<gpu::PipelineId> StyleLibrary::pipeline(gpu::Device& device, const Pipeli
         if (auto it = m_pipelines.find(near); it != m_pipelines.end()) {
             return it->second;
         }
-        PipelineKey fallback = key;
-        fallback.model = static_cast<std::uint8_t>(scene::ShadingModel::Plain);
-        fallback.shades = 0;
-        fallback.bands = 0;
-        fallback.variant = 0;
-        if (auto it = m_pipelines.find(fallback); it != m_pipelines.end()) {
+        if (auto it = m_pipelines.find(plain_fallback(key)); it != m_pipelines.end()) {
             return it->second;
         }
         return error(ErrorKind::Internal, "fallback pipeline missing (nothing was prewarmed)");
@@ -111,13 +118,8 @@ Result<void> StyleLibrary::prewarm(gpu::Device& device, std::span<const Pipeline
             return id.error();
         }
         // The fallback of every key exists too, so a late key can always draw.
-        PipelineKey fallback = key;
-        fallback.model = static_cast<std::uint8_t>(scene::ShadingModel::Plain);
-        fallback.shades = 0;
-        fallback.bands = 0;
-        fallback.variant = 0;
         if (find(scene::ShadingModel::Plain) != nullptr) {
-            auto fb = pipeline(device, fallback);
+            auto fb = pipeline(device, plain_fallback(key));
             if (!fb) {
                 m_frozen = frozen;
                 return fb.error();

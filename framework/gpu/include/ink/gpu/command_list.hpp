@@ -80,6 +80,13 @@ struct CommandStats {
     std::uint32_t pipeline_binds = 0;
     std::uint32_t descriptor_binds = 0;
     std::uint64_t triangles = 0;
+
+    /// The counters recorded between two readings of CommandList::stats().
+    friend CommandStats operator-(const CommandStats& after, const CommandStats& before) {
+        return {after.draws - before.draws, after.pipeline_binds - before.pipeline_binds,
+                after.descriptor_binds - before.descriptor_binds,
+                after.triangles - before.triangles};
+    }
 };
 
 /// Records one frame's commands. Obtained from Device::begin_frame(); valid until the frame

@@ -39,6 +39,10 @@ std::uint32_t format_bytes(Format format);
 constexpr bool is_depth(Format format) {
     return format == Format::D32Float;
 }
+/// Whether a format encodes to sRGB on write (and decodes on read).
+constexpr bool is_srgb(Format format) {
+    return format == Format::RGBA8Srgb || format == Format::BGRA8Srgb;
+}
 /// A short name ("rgba8", "d32", ...) for logs and reports.
 const char* format_name(Format format);
 

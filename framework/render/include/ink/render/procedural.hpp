@@ -29,7 +29,4 @@ scene::MeshData make_cylinder(float radius = 0.5f, float half_height = 1.0f, int
 /// multiplies the tessellation (1 = the defaults above; the cube ignores it).
 std::optional<scene::MeshData> make_named_mesh(std::string_view name, float detail = 1.0f);
 
-/// Recomputes bounds_min/bounds_max from the vertices.
-void compute_bounds(scene::MeshData& mesh);
-
 } // namespace ink::render

@@ -63,7 +63,6 @@ class StyleLibrary {
     Result<void> prewarm(gpu::Device& device, std::span<const PipelineKey> keys);
     /// From now on a missing pipeline is not compiled in the frame (see pipeline()).
     void freeze() { m_frozen = true; }
-    void thaw() { m_frozen = false; }
     /// Scene target formats the pipelines are made for.
     void set_targets(const SceneTargets& targets) { m_targets = targets; }
     [[nodiscard]] const SceneTargets& targets() const { return m_targets; }
