@@ -2,6 +2,7 @@
 #include <ink/core/log.hpp>
 #include <ink/core/malloc_tuning.hpp>
 #include <ink/platform/window.hpp>
+#include <ink/render/style_params.hpp>
 #include <ink/scene/hierarchy.hpp>
 #include <ink/scene/transform_system.hpp>
 #include <ink/styles/builtin.hpp>
@@ -104,18 +105,16 @@ Result<void> App::prepare() {
             if (m_styles.find(static_cast<scene::ShadingModel>(model)) == nullptr) {
                 continue;
             }
-            render::PipelineKey k = keys[i];
-            k.model = static_cast<std::uint8_t>(model);
+            // The fields that model selects, with this key's shades or bands where it has them.
             scene::Style style;
             style.model = static_cast<scene::ShadingModel>(model);
-            k.shades = (model == static_cast<int>(scene::ShadingModel::CelRgb) ||
-                        model == static_cast<int>(scene::ShadingModel::CelHsl) ||
-                        model == static_cast<int>(scene::ShadingModel::Combined))
-                           ? (keys[i].shades != 0 ? keys[i].shades : style.shades)
-                           : 0;
-            k.bands = model == static_cast<int>(scene::ShadingModel::CelBands)
-                          ? (keys[i].bands != 0 ? keys[i].bands : style.bands)
-                          : 0;
+            style.shades = keys[i].shades != 0 ? keys[i].shades : style.shades;
+            style.bands = keys[i].bands != 0 ? keys[i].bands : style.bands;
+            const render::PipelineKey selected = render::style_pipeline_key(style);
+            render::PipelineKey k = keys[i];
+            k.model = selected.model;
+            k.shades = selected.shades;
+            k.bands = selected.bands;
             if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
                 keys.push_back(k);
             }

@@ -5,11 +5,13 @@
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/assets/scene_import.hpp>
 #include <ink/core/log.hpp>
+#include <ink/scene/hierarchy.hpp>
 
 #include <algorithm>
-#include <map>
+#include <cctype>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ink::app {
 namespace {
@@ -24,6 +26,22 @@ std::string lower_extension(const std::filesystem::path& path) {
 bool same_sampler(const scene::SamplerData& a, const scene::SamplerData& b) {
     return a.wrap_u == b.wrap_u && a.wrap_v == b.wrap_v && a.mag == b.mag && a.min == b.min &&
            a.mipmaps == b.mipmaps;
+}
+
+// The root and everything below it: every entity import_scene created, per-primitive children
+// included. Iterative, so depth never costs stack.
+std::vector<ecs::Entity> subtree(ecs::World& world, ecs::Entity root) {
+    std::vector<ecs::Entity> out;
+    std::vector<ecs::Entity> stack{root};
+    while (!stack.empty()) {
+        const ecs::Entity e = stack.back();
+        stack.pop_back();
+        out.push_back(e);
+        if (const auto* children = world.try_get<scene::Children>(e)) {
+            stack.insert(stack.end(), children->entities.rbegin(), children->entities.rend());
+        }
+    }
+    return out;
 }
 
 } // namespace
@@ -85,8 +103,7 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     if (!imported) {
         return imported.error();
     }
-    info.entities = imported->nodes;
-    info.entities.push_back(imported->root);
+    info.entities = subtree(app.world(), imported->root);
     info.triangles = model->triangle_count;
     info.has_camera = imported->camera != ecs::NULL_ENTITY;
     info.camera_target = (model->bounds_min + model->bounds_max) * 0.5f;

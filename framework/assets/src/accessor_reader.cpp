@@ -1,5 +1,6 @@
 #include "accessor_reader.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace ink::assets::detail {
@@ -38,56 +39,44 @@ bool fits(std::size_t count, std::size_t stride, std::size_t elem, std::size_t s
     return (count - 1) <= (size - elem) / stride;
 }
 
+// A T from unaligned bytes (host order: glTF is little-endian, as the hosts we build for).
+template <class T>
+T load(const unsigned char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// A normalized signed integer maps to [-1, 1]; the most negative value clamps to -1.
+float snorm(float v, float max, bool normalized) {
+    return normalized ? std::max(v / max, -1.0f) : v;
+}
+
 float read_component(const unsigned char* p, int component_type, bool normalized) {
     switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-        std::int8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? std::max(static_cast<float>(v) / 127.0f, -1.0f) : static_cast<float>(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-        std::uint8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? static_cast<float>(v) / 255.0f : static_cast<float>(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        std::int16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? std::max(static_cast<float>(v) / 32767.0f, -1.0f)
-                          : static_cast<float>(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        std::uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? static_cast<float>(v) / 65535.0f : static_cast<float>(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        std::uint32_t v;
-        std::memcpy(&v, p, 4);
-        return static_cast<float>(v);
-    }
-    default: {
-        float v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return snorm(load<std::int8_t>(p), 127.0f, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? load<std::uint8_t>(p) / 255.0f : load<std::uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return snorm(load<std::int16_t>(p), 32767.0f, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return normalized ? load<std::uint16_t>(p) / 65535.0f : load<std::uint16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return static_cast<float>(load<std::uint32_t>(p));
+    default:
+        return load<float>(p);
     }
 }
 
 std::uint32_t read_uint(const unsigned char* p, int component_type) {
     switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        std::uint16_t v;
-        std::memcpy(&v, p, 2);
-        return v;
-    }
-    default: {
-        std::uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-    }
+        return load<std::uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return load<std::uint16_t>(p);
+    default:
+        return load<std::uint32_t>(p);
     }
 }
 
@@ -228,6 +217,14 @@ Result<std::vector<std::uint32_t>> read_uints_at(const tinygltf::Model& model, i
     return out;
 }
 
+Result<std::vector<std::uint32_t>> read_sparse_indices(const tinygltf::Model& model,
+                                                       const tinygltf::Accessor& accessor) {
+    const auto& sparse = accessor.sparse;
+    return read_uints_at(model, sparse.indices.bufferView,
+                         static_cast<std::size_t>(sparse.indices.byteOffset),
+                         static_cast<std::size_t>(sparse.count), sparse.indices.componentType);
+}
+
 Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index) {
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
         return ink::error(ErrorKind::Internal, "accessor index out of range");
@@ -260,10 +257,7 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index) 
     }
     if (a.sparse.isSparse) {
         const auto count = static_cast<std::size_t>(a.sparse.count);
-        Result<std::vector<std::uint32_t>> where =
-            read_uints_at(model, a.sparse.indices.bufferView,
-                          static_cast<std::size_t>(a.sparse.indices.byteOffset), count,
-                          a.sparse.indices.componentType);
+        Result<std::vector<std::uint32_t>> where = read_sparse_indices(model, a);
         if (!where) {
             return where.error();
         }
@@ -309,10 +303,7 @@ Result<std::vector<std::uint32_t>> read_uints(const tinygltf::Model& model, int 
     }
     if (a.sparse.isSparse) {
         const auto count = static_cast<std::size_t>(a.sparse.count);
-        Result<std::vector<std::uint32_t>> where =
-            read_uints_at(model, a.sparse.indices.bufferView,
-                          static_cast<std::size_t>(a.sparse.indices.byteOffset), count,
-                          a.sparse.indices.componentType);
+        Result<std::vector<std::uint32_t>> where = read_sparse_indices(model, a);
         Result<std::vector<std::uint32_t>> values = read_uints_at(
             model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset),
             count, a.componentType);

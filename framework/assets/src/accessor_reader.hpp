@@ -36,4 +36,8 @@ Result<std::vector<std::uint32_t>> read_uints_at(const tinygltf::Model& model, i
                                                  std::size_t byte_offset, std::size_t count,
                                                  int component_type);
 
+/// Reads a sparse accessor's indices (read_uints_at() on its sparse.indices).
+Result<std::vector<std::uint32_t>> read_sparse_indices(const tinygltf::Model& model,
+                                                       const tinygltf::Accessor& accessor);
+
 } // namespace ink::assets::detail

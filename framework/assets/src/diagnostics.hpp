@@ -37,8 +37,6 @@ class Diagnostics {
 
     /// The warnings (with a closing "N more warnings" line when some were dropped).
     std::vector<std::string> take_warnings();
-    /// The file name every line starts with.
-    [[nodiscard]] const std::string& file() const { return m_file; }
 
   private:
     [[nodiscard]] std::string format(std::string_view path, std::string_view message) const;

@@ -1,6 +1,5 @@
 #include "glb.hpp"
 
-#include <cstring>
 #include <string>
 
 namespace ink::assets::detail {

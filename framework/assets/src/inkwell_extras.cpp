@@ -1,8 +1,9 @@
 #include "inkwell_extras.hpp"
 
-#include <algorithm>
-#include <array>
+#include <ink/scene/style_names.hpp>
+
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -12,13 +13,19 @@ namespace {
 using scene::OutlineMethod;
 using scene::ShadingModel;
 
-constexpr std::array<std::pair<std::string_view, ShadingModel>, scene::SHADING_MODEL_COUNT>
-    STYLE_NAMES = {{{"plain", ShadingModel::Plain},
-                    {"cel-rgb", ShadingModel::CelRgb},
-                    {"cel-hsl", ShadingModel::CelHsl},
-                    {"cel-bands", ShadingModel::CelBands},
-                    {"hatch", ShadingModel::Hatch},
-                    {"combined", ShadingModel::Combined}}};
+// "hull", "edges" or "both" (not "none", which switches the outline off instead).
+std::optional<OutlineMethod> outline_method_named(std::string_view name) {
+    if (name == "hull") {
+        return OutlineMethod::Hull;
+    }
+    if (name == "edges") {
+        return OutlineMethod::Edges;
+    }
+    if (name == "both") {
+        return OutlineMethod::Both;
+    }
+    return std::nullopt;
+}
 
 // Reads one key's value with a JSON path for messages; every reader records its own error.
 class Reader {
@@ -26,15 +33,11 @@ class Reader {
     Reader(const tinygltf::Value& object, std::string path, Diagnostics& diag)
         : m_object(object), m_path(std::move(path)), m_diag(diag) {}
 
-    [[nodiscard]] bool ok() const { return m_ok; }
     [[nodiscard]] std::string at(std::string_view key) const {
         return m_path + "/" + std::string(key);
     }
 
-    void fail(std::string_view key, std::string_view message) {
-        m_diag.error(at(key), message);
-        m_ok = false;
-    }
+    void fail(std::string_view key, std::string_view message) { m_diag.error(at(key), message); }
 
     std::optional<double> number(std::string_view key, double lo, double hi, bool open_lo) {
         const tinygltf::Value& v = m_object.Get(std::string(key));
@@ -96,11 +99,10 @@ class Reader {
     const tinygltf::Value& m_object;
     std::string m_path;
     Diagnostics& m_diag;
-    bool m_ok = true;
 };
 
 void apply_outline(const tinygltf::Value& value, const std::string& path,
-                   std::optional<scene::Outline>& outline, Diagnostics& diag, bool& ok) {
+                   std::optional<scene::Outline>& outline, Diagnostics& diag) {
     scene::Outline out = outline.value_or(scene::Outline{});
     if (value.IsBool() || value.IsString()) {
         // "outline": false / "none" switches it off; true / a method name switches it on.
@@ -109,14 +111,11 @@ void apply_outline(const tinygltf::Value& value, const std::string& path,
             out.enabled = value.Get<bool>();
         } else if (method == "none") {
             out.enabled = false;
-        } else if (method == "hull" || method == "edges" || method == "both") {
+        } else if (const std::optional<OutlineMethod> m = outline_method_named(method)) {
             out.enabled = true;
-            out.method = method == "hull"    ? OutlineMethod::Hull
-                         : method == "edges" ? OutlineMethod::Edges
-                                             : OutlineMethod::Both;
+            out.method = *m;
         } else {
             diag.error(path, "must be false, \"none\", \"hull\", \"edges\", \"both\" or an object");
-            ok = false;
             return;
         }
         outline = out;
@@ -124,7 +123,6 @@ void apply_outline(const tinygltf::Value& value, const std::string& path,
     }
     if (!value.IsObject()) {
         diag.error(path, "must be an object, a boolean or a method name");
-        ok = false;
         return;
     }
     Reader r(value, path, diag);
@@ -136,14 +134,10 @@ void apply_outline(const tinygltf::Value& value, const std::string& path,
                 out.enabled = value.Get(key).Get<bool>();
             }
         } else if (key == "method") {
-            if (auto m = r.string(key)) {
-                if (*m == "hull") {
-                    out.method = OutlineMethod::Hull;
-                } else if (*m == "edges") {
-                    out.method = OutlineMethod::Edges;
-                } else if (*m == "both") {
-                    out.method = OutlineMethod::Both;
-                } else if (*m == "none") {
+            if (auto name = r.string(key)) {
+                if (const std::optional<OutlineMethod> m = outline_method_named(*name)) {
+                    out.method = *m;
+                } else if (*name == "none") {
                     out.enabled = false;
                 } else {
                     r.fail(key, "must be \"hull\", \"edges\", \"both\" or \"none\"");
@@ -171,26 +165,24 @@ void apply_outline(const tinygltf::Value& value, const std::string& path,
             diag.warn(r.at(key), "unknown key ignored");
         }
     }
-    ok = ok && r.ok();
     outline = out;
 }
 
 } // namespace
 
-bool apply_inkwell_extras(const tinygltf::Value& extras, const std::string& extras_path,
+void apply_inkwell_extras(const tinygltf::Value& extras, const std::string& extras_path,
                           std::optional<scene::Style>& style,
                           std::optional<scene::Outline>& outline, Diagnostics& diag) {
     if (!extras.IsObject() || !extras.Has("inkwell")) {
-        return true; // other extras (Blender's own custom properties) are not ours
+        return; // other extras (Blender's own custom properties) are not ours
     }
     const tinygltf::Value& ink = extras.Get("inkwell");
     const std::string path = extras_path + "/inkwell";
     if (!ink.IsObject()) {
         diag.error(path, "must be an object");
-        return false;
+        return;
     }
     Reader r(ink, path, diag);
-    bool ok = true;
     const bool styled = [&] {
         for (const std::string& key : ink.Keys()) {
             if (key != "outline") {
@@ -204,14 +196,13 @@ bool apply_inkwell_extras(const tinygltf::Value& extras, const std::string& extr
         const tinygltf::Value& v = ink.Get(key);
         if (key == "style") {
             if (auto name = r.string(key)) {
-                auto it = std::find_if(STYLE_NAMES.begin(), STYLE_NAMES.end(),
-                                       [&](const auto& e) { return e.first == *name; });
-                if (it == STYLE_NAMES.end()) {
+                const std::optional<ShadingModel> model = scene::shading_model_named(*name);
+                if (!model) {
                     r.fail(key,
                            "\"" + *name +
                                "\" is not plain, cel-rgb, cel-hsl, cel-bands, hatch or combined");
                 } else {
-                    s.model = it->second;
+                    s.model = *model;
                 }
             }
         } else if (key == "shades") {
@@ -258,7 +249,7 @@ bool apply_inkwell_extras(const tinygltf::Value& extras, const std::string& extr
                 }
             }
         } else if (key == "outline") {
-            apply_outline(v, r.at(key), outline, diag, ok);
+            apply_outline(v, r.at(key), outline, diag);
         } else {
             diag.warn(r.at(key), "unknown key ignored");
         }
@@ -266,7 +257,6 @@ bool apply_inkwell_extras(const tinygltf::Value& extras, const std::string& extr
     if (styled) {
         style = s;
     }
-    return ok && r.ok();
 }
 
 } // namespace ink::assets::detail

@@ -15,8 +15,8 @@
 namespace ink::assets::detail {
 
 /// Applies `extras.inkwell` (if any) over the inherited style and outline. `path` is the JSON
-/// path of the extras object. Returns false after recording an error.
-bool apply_inkwell_extras(const tinygltf::Value& extras, const std::string& path,
+/// path of the extras object. Bad values are recorded as errors in `diag`.
+void apply_inkwell_extras(const tinygltf::Value& extras, const std::string& path,
                           std::optional<scene::Style>& style,
                           std::optional<scene::Outline>& outline, Diagnostics& diag);
 

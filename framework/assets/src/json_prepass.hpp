@@ -33,6 +33,13 @@ struct JsonPrepass {
     std::set<int> base_color_images;
     /// Extensions the file uses (for "ignored" warnings).
     std::set<std::string> extensions_used;
+
+    /// The indices accessor of primitive `p` of mesh `m`: the detached one if there is one,
+    /// else what tinygltf read (`indices`, -1 for none).
+    [[nodiscard]] int indices_of(int m, int p, int indices) const {
+        auto it = detached_indices.find({m, p});
+        return it != detached_indices.end() ? it->second : indices;
+    }
 };
 
 /// Checks nesting depth and counts values in one pass over the bytes, without recursion or

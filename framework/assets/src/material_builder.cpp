@@ -83,15 +83,7 @@ SamplerData sampler_data(const tinygltf::Model& model, int index, Diagnostics& d
 }
 
 bool finite_all(const std::vector<double>& v, std::size_t size) {
-    if (v.size() != size) {
-        return false;
-    }
-    for (double d : v) {
-        if (!finite_float(d)) {
-            return false;
-        }
-    }
-    return true;
+    return v.size() == size && all_finite(v);
 }
 
 const tinygltf::Value* extension(const tinygltf::ExtensionMap& map, const char* name) {

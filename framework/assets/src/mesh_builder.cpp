@@ -82,10 +82,7 @@ std::optional<scene::MeshData> build_primitive(const tinygltf::Model& model,
     }
     const std::size_t vertex_count = positions->size() / 3;
 
-    int indices_accessor = prim.indices;
-    if (auto it = prepass.detached_indices.find({m, p}); it != prepass.detached_indices.end()) {
-        indices_accessor = it->second;
-    }
+    const int indices_accessor = prepass.indices_of(m, p, prim.indices);
     std::vector<std::uint32_t> source;
     if (indices_accessor >= 0) {
         Result<std::vector<std::uint32_t>> read = read_uints(model, indices_accessor);
@@ -197,7 +194,7 @@ BuiltMeshes build_meshes(const tinygltf::Model& model, const JsonPrepass& prepas
     BuiltMeshes out;
     out.of_gltf_mesh.resize(model.meshes.size());
     Budget budget{options.max_mesh_bytes};
-    bool skins_warned = false;
+    bool targets_warned = false;
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const auto& primitives = model.meshes[m].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p) {
@@ -207,9 +204,9 @@ BuiltMeshes build_meshes(const tinygltf::Model& model, const JsonPrepass& prepas
             if (diag.failed()) {
                 return out;
             }
-            if (!primitives[p].targets.empty() && !skins_warned) {
+            if (!primitives[p].targets.empty() && !targets_warned) {
                 diag.warn(path + "/targets", "morph targets are ignored (rest shape drawn)");
-                skins_warned = true;
+                targets_warned = true;
             }
             if (mesh) {
                 out.of_gltf_mesh[m].push_back(static_cast<std::uint32_t>(out.meshes.size()));

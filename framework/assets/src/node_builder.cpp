@@ -63,14 +63,6 @@ scene::Transform node_transform(const tinygltf::Node& node, const std::string& p
     return t;
 }
 
-int light_of(const tinygltf::Node& node) {
-    auto it = node.extensions.find("KHR_lights_punctual");
-    if (it == node.extensions.end() || !it->second.IsObject() || !it->second.Has("light")) {
-        return -1;
-    }
-    return it->second.Get("light").IsInt() ? it->second.Get("light").Get<int>() : -1;
-}
-
 scene::Camera camera_of(const tinygltf::Camera& c) {
     scene::Camera out;
     if (c.type == "orthographic") {
@@ -146,7 +138,7 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         node.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
         node.transform = node_transform(src, path, diag);
         node.camera = src.camera;
-        if (const int light = light_of(src); light >= 0) {
+        if (const int light = node_light(src); light >= 0) {
             node.light = light_index[static_cast<std::size_t>(light)];
         }
         if (src.mesh >= 0) {

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ink::assets::detail {
 
@@ -35,6 +36,20 @@ inline bool finite_float(double v) {
     return std::isfinite(v) &&
            std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max());
 }
+
+/// Whether every value is finite_float().
+inline bool all_finite(const std::vector<double>& values) {
+    for (double v : values) {
+        if (!finite_float(v)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/// The KHR_lights_punctual light a node names: -1 for none, -2 for a `light` that is not an
+/// integer (validate_nodes refuses both -2 and an index out of range).
+int node_light(const tinygltf::Node& node);
 
 /// Whether `index` refers to an element of an array of `size`.
 inline bool valid_index(int index, std::size_t size) {

@@ -100,9 +100,7 @@ void validate_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a,
     if (diag.failed()) {
         return; // the view ranges themselves may be bad
     }
-    Result<std::vector<std::uint32_t>> indices = read_uints_at(
-        model, a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset),
-        static_cast<std::size_t>(count), itype);
+    Result<std::vector<std::uint32_t>> indices = read_sparse_indices(model, a);
     if (!indices) {
         diag.error(sparse + "/indices", indices.error().message);
         return;

@@ -92,10 +92,7 @@ void validate_primitive(const tinygltf::Model& model, const JsonPrepass& prepass
                                   first_attribute + " (" + std::to_string(vertex_count) + ")");
         }
     }
-    int indices = prim.indices;
-    if (auto it = prepass.detached_indices.find({mesh, p}); it != prepass.detached_indices.end()) {
-        indices = it->second;
-    }
+    const int indices = prepass.indices_of(mesh, p, prim.indices);
     if (indices >= 0) {
         const std::string where = path + "/indices";
         const tinygltf::Accessor* a = accessor_ref(model, prepass, indices, where, diag);

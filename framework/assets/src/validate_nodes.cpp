@@ -9,15 +9,6 @@
 namespace ink::assets::detail {
 namespace {
 
-bool all_finite(const std::vector<double>& values) {
-    for (double v : values) {
-        if (!finite_float(v)) {
-            return false;
-        }
-    }
-    return true;
-}
-
 void validate_transform(const tinygltf::Node& node, const std::string& path, Diagnostics& diag) {
     struct Field {
         const char* name;
@@ -50,15 +41,6 @@ void validate_transform(const tinygltf::Node& node, const std::string& path, Dia
         (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty())) {
         diag.warn(path, "has both matrix and TRS; the matrix wins");
     }
-}
-
-int node_light(const tinygltf::Node& node) {
-    auto it = node.extensions.find("KHR_lights_punctual");
-    if (it == node.extensions.end() || !it->second.IsObject() || !it->second.Has("light")) {
-        return -1;
-    }
-    const tinygltf::Value& light = it->second.Get("light");
-    return light.IsInt() ? light.Get<int>() : -2;
 }
 
 // One parent per node, no cycles, depth within the limit. Walks parent links iteratively.
@@ -190,6 +172,15 @@ void validate_lights(const tinygltf::Model& model, Diagnostics& diag) {
 }
 
 } // namespace
+
+int node_light(const tinygltf::Node& node) {
+    auto it = node.extensions.find("KHR_lights_punctual");
+    if (it == node.extensions.end() || !it->second.IsObject() || !it->second.Has("light")) {
+        return -1;
+    }
+    const tinygltf::Value& light = it->second.Get("light");
+    return light.IsInt() ? light.Get<int>() : -2;
+}
 
 void validate_nodes(const tinygltf::Model& model, const LoadOptions& options, Diagnostics& diag) {
     for (std::size_t i = 0; i < model.nodes.size(); ++i) {

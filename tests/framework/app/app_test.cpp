@@ -1,5 +1,6 @@
 // The App end to end, headless on lavapipe with validation: entities in, pixels out.
 #include <ink/app/app.hpp>
+#include <ink/app/level.hpp>
 #include <ink/gpu/readback.hpp>
 #include <ink/gpu/vulkan/context.hpp>
 #include <ink/render/procedural.hpp>
@@ -7,9 +8,13 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -162,6 +167,32 @@ TEST_F(AppTest, FourStylesBindFourPipelinesAndAStyleChangeTouchesOnlyItsObject) 
     }
     EXPECT_GT(changed_inside, 100u) << "the restyled sphere looks different";
     EXPECT_EQ(changed_outside, 0u) << "nothing else changed";
+}
+
+// load_model reports every entity it created: the root, each node of the scene (not nodes outside
+// it) and the child entity of each primitive of a node that draws several.
+TEST_F(AppTest, LoadedModelListsEveryEntityItCreated) {
+    std::ifstream in(std::string(INK_SOURCE_DIR) + "/assets/scenes/style-mix.gltf");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    nlohmann::json& ground = doc["meshes"][4]["primitives"];
+    ground.push_back(ground[0]);
+    ground[1]["material"] = 0;
+    doc["nodes"].push_back({{"name", "outside the scene"}, {"mesh", 0}});
+    const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                       ("app-test-" + std::to_string(::getpid()) + ".gltf");
+    std::ofstream(path) << doc.dump();
+    const std::size_t alive_before = m_app->world().size();
+    auto info = app::load_model(*m_app, path);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(info) << info.error().message;
+    // root + 5 scene nodes + 2 primitive children of the ground
+    EXPECT_EQ(info->entities.size(), 8u);
+    const std::set<ecs::Entity> distinct(info->entities.begin(), info->entities.end());
+    EXPECT_EQ(distinct.size(), info->entities.size());
+    for (ecs::Entity e : info->entities) {
+        EXPECT_TRUE(m_app->world().valid(e));
+    }
+    EXPECT_EQ(m_app->world().size() - alive_before, info->entities.size());
 }
 
 } // namespace
