@@ -222,9 +222,7 @@ void PoolBase::clamp_ticks(Tick now) {
     for (std::uint32_t pos = 0; pos < m_size; ++pos) {
         for (std::size_t offset : {ADDED_OFFSET, CHANGED_OFFSET}) {
             Tick& t = tick_ref(offset, pos);
-            if (static_cast<Tick>(now - t) > MAX_TICK_AGE) {
-                t = now - MAX_TICK_AGE;
-            }
+            t = clamp_tick_age(t, now);
         }
     }
 }

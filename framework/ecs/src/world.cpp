@@ -60,12 +60,8 @@ void World::destroy(Entity e) {
 }
 
 void World::clear() {
-    for (std::uint32_t i = 0; i < m_slots.size(); ++i) {
-        const Entity e{m_slots[i]};
-        if (e.index() == i) {
-            destroy(e);
-        }
-    }
+    // each_entity re-reads every slot as it goes, so hooks that destroy or create are fine.
+    each_entity([this](Entity e) { destroy(e); });
 }
 
 void World::update_events() {
@@ -94,8 +90,8 @@ void World::check_change_ticks() {
     for (PoolBase* pool : m_pool_list) {
         pool->clamp_ticks(m_tick);
     }
-    if (m_last_run != 0 && static_cast<Tick>(m_tick - m_last_run) > MAX_TICK_AGE) {
-        m_last_run = m_tick - MAX_TICK_AGE;
+    if (m_last_run != 0) {
+        m_last_run = clamp_tick_age(m_last_run, m_tick);
     }
     m_last_check = m_tick;
 }

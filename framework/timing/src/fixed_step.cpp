@@ -15,24 +15,24 @@ FixedStep::FixedStep(double hz, int max_steps) : m_step_ns(0), m_max_steps(max_s
 
 int FixedStep::advance(std::int64_t frame_ns) {
     INK_CHECK(frame_ns >= 0, "FixedStep::advance: negative frame time");
-    INK_CHECK(frame_ns <= std::numeric_limits<std::int64_t>::max() - m_accumulator_ns,
+    INK_CHECK(frame_ns <= std::numeric_limits<std::int64_t>::max() - m_run.accumulator_ns,
               "FixedStep::advance: 64-bit nanosecond overflow");
-    m_accumulator_ns += frame_ns;
-    const std::int64_t due = m_accumulator_ns / m_step_ns;
+    m_run.accumulator_ns += frame_ns;
+    const std::int64_t due = m_run.accumulator_ns / m_step_ns;
     const std::int64_t steps = due < m_max_steps ? due : m_max_steps;
-    m_accumulator_ns -= due * m_step_ns; // keep only the fraction of a step
-    m_last_dropped_ns = (due - steps) * m_step_ns;
+    m_run.accumulator_ns -= due * m_step_ns; // keep only the fraction of a step
+    m_run.last_dropped_ns = (due - steps) * m_step_ns;
     if (due > steps) {
-        m_dropped_ns += m_last_dropped_ns;
-        ++m_capped_frames;
+        m_run.dropped_ns += m_run.last_dropped_ns;
+        ++m_run.capped_frames;
     }
-    m_last_steps = static_cast<int>(steps);
-    m_total_steps += static_cast<std::uint64_t>(steps);
-    return m_last_steps;
+    m_run.last_steps = static_cast<int>(steps);
+    m_run.total_steps += static_cast<std::uint64_t>(steps);
+    return m_run.last_steps;
 }
 
 double FixedStep::alpha() const {
-    return static_cast<double>(m_accumulator_ns) / static_cast<double>(m_step_ns);
+    return static_cast<double>(m_run.accumulator_ns) / static_cast<double>(m_step_ns);
 }
 
 double FixedStep::step_seconds() const {
@@ -41,15 +41,6 @@ double FixedStep::step_seconds() const {
 
 double FixedStep::hz() const {
     return 1e9 / static_cast<double>(m_step_ns);
-}
-
-void FixedStep::reset() {
-    m_accumulator_ns = 0;
-    m_last_steps = 0;
-    m_last_dropped_ns = 0;
-    m_dropped_ns = 0;
-    m_capped_frames = 0;
-    m_total_steps = 0;
 }
 
 } // namespace ink::timing

@@ -48,6 +48,24 @@ std::unique_ptr<ink::ecs::World> make_world(std::vector<ink::ecs::Entity>* out =
     return world;
 }
 
+// position += velocity * dt: the work of view_2, view_2_shuffled and baseline_arrays_2.
+void integrate(Position& p, const Velocity& v, float dt) {
+    p.x += v.x * dt;
+    p.y += v.y * dt;
+    p.z += v.z * dt;
+}
+
+// The timed loop of view_2 and view_2_shuffled.
+void run_view_2(benchmark::State& state, ink::ecs::World& world) {
+    const float dt = 1.0f / 60.0f;
+    for (auto _ : state) {
+        world.view<Position, const Velocity>().each(
+            [dt](Position& p, const Velocity& v) { integrate(p, v, dt); });
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * ENTITIES);
+}
+
 // Create 1M entities with two components each, in a fresh world.
 void create_2(benchmark::State& state) {
     for (auto _ : state) {
@@ -70,17 +88,7 @@ BENCHMARK(create_2)->Unit(benchmark::kMillisecond);
 
 // position += velocity * dt over 1M entities (Position is marked Changed, Velocity read-only).
 void view_2(benchmark::State& state) {
-    auto world = make_world();
-    const float dt = 1.0f / 60.0f;
-    for (auto _ : state) {
-        world->view<Position, const Velocity>().each([dt](Position& p, const Velocity& v) {
-            p.x += v.x * dt;
-            p.y += v.y * dt;
-            p.z += v.z * dt;
-        });
-        benchmark::ClobberMemory();
-    }
-    state.SetItemsProcessed(state.iterations() * ENTITIES);
+    run_view_2(state, *make_world());
 }
 BENCHMARK(view_2)->Unit(benchmark::kMillisecond);
 
@@ -91,16 +99,7 @@ void view_2_shuffled(benchmark::State& state) {
     auto world = make_world(&entities);
     std::shuffle(entities.begin(), entities.end(), std::mt19937(99));
     world->storage<Velocity>().arrange(entities);
-    const float dt = 1.0f / 60.0f;
-    for (auto _ : state) {
-        world->view<Position, const Velocity>().each([dt](Position& p, const Velocity& v) {
-            p.x += v.x * dt;
-            p.y += v.y * dt;
-            p.z += v.z * dt;
-        });
-        benchmark::ClobberMemory();
-    }
-    state.SetItemsProcessed(state.iterations() * ENTITIES);
+    run_view_2(state, *world);
 }
 BENCHMARK(view_2_shuffled)->Unit(benchmark::kMillisecond);
 
@@ -113,9 +112,7 @@ void baseline_arrays_2(benchmark::State& state) {
     const float dt = 1.0f / 60.0f;
     for (auto _ : state) {
         for (std::size_t i = 0; i < positions.size(); ++i) {
-            positions[i].x += velocities[i].x * dt;
-            positions[i].y += velocities[i].y * dt;
-            positions[i].z += velocities[i].z * dt;
+            integrate(positions[i], velocities[i], dt);
         }
         benchmark::ClobberMemory();
     }

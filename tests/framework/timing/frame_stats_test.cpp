@@ -17,6 +17,13 @@ using ink::timing::FrameSummary;
 constexpr std::int64_t MS = 1'000'000;
 constexpr std::int64_t DAY_NS = 86'400LL * 1'000'000'000LL;
 
+// Adds `n` frames of duration_ns each.
+void add_frames(FrameStats& stats, int n, std::int64_t duration_ns) {
+    for (int i = 0; i < n; ++i) {
+        stats.add_frame_ns(duration_ns);
+    }
+}
+
 // The whole-run percentile is the upper bound of the exact value's histogram bucket.
 void expect_within_resolution(double reported_ms, double exact_ms) {
     EXPECT_GE(reported_ms, exact_ms);
@@ -25,9 +32,7 @@ void expect_within_resolution(double reported_ms, double exact_ms) {
 
 TEST(FrameStats, ConstantTenMsGivesHundredFpsAndP99TenMs) {
     FrameStats stats; // 240-frame window
-    for (int i = 0; i < 1'000; ++i) {
-        stats.add_frame_ns(10 * MS);
-    }
+    add_frames(stats, 1'000, 10 * MS);
     for (const FrameSummary& s : {stats.window(), stats.total()}) {
         EXPECT_EQ(s.fps, 100.0);
         EXPECT_EQ(s.p99_ms, 10.0);
@@ -48,9 +53,7 @@ TEST(FrameStats, ConstantTenMsGivesHundredFpsAndP99TenMs) {
 
 TEST(FrameStats, OneLongFrameInAHundredHalvesFpsInsteadOfAveragingRates) {
     FrameStats stats(100);
-    for (int i = 0; i < 99; ++i) {
-        stats.add_frame_ns(10 * MS);
-    }
+    add_frames(stats, 99, 10 * MS);
     stats.add_frame_ns(1'000 * MS);
     // The wrong way, for contrast: the mean of per-frame rates 1/dt.
     const double mean_of_rates = (99 * 100.0 + 1 * 1.0) / 100.0;
@@ -89,9 +92,7 @@ TEST(FrameStats, OneLongFrameInAHundredHalvesFpsInsteadOfAveragingRates) {
 
 TEST(FrameStats, P99IsTheLongFrameOnceItIsOverOnePercent) {
     FrameStats stats(50);
-    for (int i = 0; i < 49; ++i) {
-        stats.add_frame_ns(10 * MS);
-    }
+    add_frames(stats, 49, 10 * MS);
     stats.add_frame_ns(1'000 * MS);
     EXPECT_EQ(stats.window().p99_ms, 1'000.0); // rank ceil(0.99 * 50) = 50
     EXPECT_EQ(stats.window().p95_ms, 10.0);    // rank ceil(0.95 * 50) = 48
@@ -100,12 +101,8 @@ TEST(FrameStats, P99IsTheLongFrameOnceItIsOverOnePercent) {
 
 TEST(FrameStats, WindowAndTotalsAreSeparate) {
     FrameStats stats(10);
-    for (int i = 0; i < 10; ++i) {
-        stats.add_frame_ns(10 * MS);
-    }
-    for (int i = 0; i < 10; ++i) {
-        stats.add_frame_ns(20 * MS);
-    }
+    add_frames(stats, 10, 10 * MS);
+    add_frames(stats, 10, 20 * MS);
     const FrameSummary w = stats.window();
     EXPECT_EQ(w.frames, 10u);
     EXPECT_EQ(w.min_ms, 20.0);
@@ -146,9 +143,7 @@ TEST(FrameStats, BeforeAndAtTheFirstFrame) {
 
 TEST(FrameStats, ZeroLengthFramesCountButDoNotDivideByZero) {
     FrameStats stats;
-    for (int i = 0; i < 3; ++i) {
-        stats.add_frame_ns(0);
-    }
+    add_frames(stats, 3, 0);
     for (const FrameSummary& s : {stats.window(), stats.total()}) {
         EXPECT_EQ(s.frames, 3u);
         EXPECT_EQ(s.elapsed_ns, 0);
@@ -189,9 +184,7 @@ TEST(FrameStats, BudgetIsStrictlyGreaterThan) {
 
 TEST(FrameStats, LongPauseIsReportedNotHidden) {
     FrameStats stats;
-    for (int i = 0; i < 60; ++i) {
-        stats.add_frame_ns(16'666'667);
-    }
+    add_frames(stats, 60, 16'666'667);
     stats.add_frame_ns(5'000 * MS); // minimised window or breakpoint
     const FrameSummary w = stats.window();
     EXPECT_EQ(w.max_ms, 5'000.0);
@@ -225,9 +218,7 @@ TEST(FrameStats, DayLongRunKeepsExactSums) {
 
 TEST(FrameStats, MultiDayFramesStayExact) {
     FrameStats stats(4);
-    for (int i = 0; i < 3; ++i) {
-        stats.add_frame_ns(DAY_NS);
-    }
+    add_frames(stats, 3, DAY_NS);
     stats.add_frame_ns(1);
     const FrameSummary t = stats.total();
     EXPECT_EQ(t.elapsed_ns, 3 * DAY_NS + 1);

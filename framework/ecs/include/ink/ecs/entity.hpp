@@ -51,6 +51,11 @@ inline constexpr Tick MAX_TICK_AGE = 3u << 30;
     return since == 0 || static_cast<Tick>(now - tick) < static_cast<Tick>(now - since);
 }
 
+/// `tick`, or now - MAX_TICK_AGE when it is older than that (see World::check_change_ticks).
+[[nodiscard]] constexpr Tick clamp_tick_age(Tick tick, Tick now) {
+    return static_cast<Tick>(now - tick) > MAX_TICK_AGE ? now - MAX_TICK_AGE : tick;
+}
+
 } // namespace ink::ecs
 
 /// Entities hash as their 32-bit id.

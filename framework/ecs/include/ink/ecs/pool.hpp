@@ -216,13 +216,7 @@ class Pool final : public PoolBase {
     template <class... A>
     T& construct(Entity e, Tick tick, A&&... args) {
         const std::uint32_t pos = next_position();
-        void* where = slot(pos);
-        T* value;
-        if constexpr (std::is_constructible_v<T, A&&...>) {
-            value = ::new (where) T(std::forward<A>(args)...);
-        } else {
-            value = ::new (where) T{std::forward<A>(args)...};
-        }
+        T* value = ::new (static_cast<void*>(slot(pos))) T(make(std::forward<A>(args)...));
         push_entity(e, tick); // after construction: a throwing constructor leaves no trace
         return *value;
     }
@@ -236,7 +230,7 @@ class Pool final : public PoolBase {
     }
 
     /// Removes the component of `e` (present) without hooks: swap-and-pop, or a hole if locked.
-    void remove_now(Entity e) {
+    void remove_entity(Entity e) override {
         const std::uint32_t pos = find(e.index());
         INK_ASSERT(pos != NONE && dense_at(pos) == e);
         ++m_layout;
@@ -245,17 +239,9 @@ class Pool final : public PoolBase {
             make_hole(pos);
             return;
         }
-        const std::uint32_t last = m_size - 1;
-        if (pos != last) {
-            ::new (static_cast<void*>(slot(pos))) T(std::move(at(last)));
-            std::destroy_at(&at(last));
-            move_entry(last, pos);
-        }
+        fill_from_last(pos);
         set_sparse(e.index(), NONE);
-        --m_size;
     }
-
-    void remove_entity(Entity e) override { remove_now(e); }
 
     void clear_silently() override {
         for (std::uint32_t pos = 0; pos < m_size; ++pos) {
@@ -282,6 +268,17 @@ class Pool final : public PoolBase {
         }
     }
 
+    // Moves the last element into the empty slot `pos` (unless it is the last) and pops it.
+    void fill_from_last(std::uint32_t pos) {
+        const std::uint32_t last = m_size - 1;
+        if (pos != last) {
+            ::new (static_cast<void*>(slot(pos))) T(std::move(at(last)));
+            std::destroy_at(&at(last));
+            move_entry(last, pos);
+        }
+        --m_size;
+    }
+
     void swap_positions(std::uint32_t a, std::uint32_t b) override {
         T held(std::move(at(a)));
         std::destroy_at(&at(a));
@@ -294,13 +291,7 @@ class Pool final : public PoolBase {
     void compact() override {
         ++m_layout;
         for (std::uint32_t hole : take_holes_descending()) {
-            const std::uint32_t last = m_size - 1;
-            if (hole != last) {
-                ::new (static_cast<void*>(slot(hole))) T(std::move(at(last)));
-                std::destroy_at(&at(last));
-                move_entry(last, hole);
-            }
-            --m_size;
+            fill_from_last(hole);
         }
     }
 };

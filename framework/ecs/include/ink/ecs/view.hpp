@@ -36,13 +36,21 @@ struct exclude_t {};
 template <class... X>
 inline constexpr exclude_t<X...> exclude{};
 
-/// View filter: entities whose T was added, replaced, patched or written through a non-const
-/// view after `since` (default: the running system's last run, see World::run_system).
-template <class T>
-struct changed_t {
+/// View filter: entities whose T was changed (ADDED false: added, replaced, patched or written
+/// through a non-const view) or added (ADDED true) after `since` (default: the running
+/// system's last run, see World::run_system). Spelt changed_t / added_t.
+template <class T, bool ADDED>
+struct tick_filter_t {
     Tick since = 0;              ///< used when explicit_since
     bool explicit_since = false; ///< false: the running system's last-run tick
 };
+/// Changed filter type: `world.view<const T>(ecs::changed<T>)`.
+template <class T>
+using changed_t = tick_filter_t<T, false>;
+/// Added filter type: `world.view<const T>(ecs::added<T>)`.
+template <class T>
+using added_t = tick_filter_t<T, true>;
+
 /// View filter value: `world.view<const T>(ecs::changed<T>)`.
 template <class T>
 inline constexpr changed_t<T> changed{};
@@ -51,13 +59,6 @@ template <class T>
 constexpr changed_t<T> changed_since(Tick since) {
     return changed_t<T>{since, true};
 }
-
-/// View filter: entities whose T was added after `since` (default: the system's last run).
-template <class T>
-struct added_t {
-    Tick since = 0;              ///< used when explicit_since
-    bool explicit_since = false; ///< false: the running system's last-run tick
-};
 /// View filter value: `world.view<const T>(ecs::added<T>)`.
 template <class T>
 inline constexpr added_t<T> added{};
@@ -87,14 +88,8 @@ struct FilterTraits<exclude_t<X...>> {
     static constexpr std::size_t EXCLUDES = sizeof...(X);
     static constexpr std::size_t TICKS = 0;
 };
-template <class T>
-struct FilterTraits<changed_t<T>> {
-    static constexpr bool VALID = true;
-    static constexpr std::size_t EXCLUDES = 0;
-    static constexpr std::size_t TICKS = 1;
-};
-template <class T>
-struct FilterTraits<added_t<T>> {
+template <class T, bool ADDED>
+struct FilterTraits<tick_filter_t<T, ADDED>> {
     static constexpr bool VALID = true;
     static constexpr std::size_t EXCLUDES = 0;
     static constexpr std::size_t TICKS = 1;

@@ -328,8 +328,8 @@ class World {
     /// changed/added filters), then sets `last_run` to now and advances the tick.
     template <class F>
     void run_system(Tick& last_run, F&& fn) {
-        if (last_run != 0 && static_cast<Tick>(m_tick - last_run) > MAX_TICK_AGE) {
-            last_run = m_tick - MAX_TICK_AGE;
+        if (last_run != 0) {
+            last_run = clamp_tick_age(last_run, m_tick);
         }
         const Tick outer = m_last_run;
         m_last_run = last_run;
@@ -387,13 +387,10 @@ class World {
     void add_filter(exclude_t<X...>, XA& excluded, std::size_t& xi, FA&, std::size_t&) const {
         ((excluded[xi++] = find_pool<X>()), ...);
     }
-    template <class U, class XA, class FA>
-    void add_filter(changed_t<U> f, XA&, std::size_t&, FA& ticks, std::size_t& fi) const {
-        ticks[fi++] = detail::TickFilter{find_pool<U>(), f.since, f.explicit_since, false};
-    }
-    template <class U, class XA, class FA>
-    void add_filter(added_t<U> f, XA&, std::size_t&, FA& ticks, std::size_t& fi) const {
-        ticks[fi++] = detail::TickFilter{find_pool<U>(), f.since, f.explicit_since, true};
+    template <class U, bool ADDED, class XA, class FA>
+    void add_filter(tick_filter_t<U, ADDED> f, XA&, std::size_t&, FA& ticks,
+                    std::size_t& fi) const {
+        ticks[fi++] = detail::TickFilter{find_pool<U>(), f.since, f.explicit_since, ADDED};
     }
 
     void run_hooks(std::vector<ComponentHook>& hooks, Entity e);

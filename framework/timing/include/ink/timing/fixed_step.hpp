@@ -36,29 +36,33 @@ class FixedStep {
     /// The cap on steps per advance().
     [[nodiscard]] int max_steps() const { return m_max_steps; }
     /// Time accumulated but not yet stepped (< step_ns()).
-    [[nodiscard]] std::int64_t accumulator_ns() const { return m_accumulator_ns; }
+    [[nodiscard]] std::int64_t accumulator_ns() const { return m_run.accumulator_ns; }
     /// Steps returned by the last advance().
-    [[nodiscard]] int last_steps() const { return m_last_steps; }
+    [[nodiscard]] int last_steps() const { return m_run.last_steps; }
     /// Backlog the last advance() dropped because of the cap (0 if it was not capped).
-    [[nodiscard]] std::int64_t last_dropped_ns() const { return m_last_dropped_ns; }
+    [[nodiscard]] std::int64_t last_dropped_ns() const { return m_run.last_dropped_ns; }
     /// Backlog dropped by every capped advance() so far.
-    [[nodiscard]] std::int64_t dropped_ns() const { return m_dropped_ns; }
+    [[nodiscard]] std::int64_t dropped_ns() const { return m_run.dropped_ns; }
     /// How many advance() calls hit the cap.
-    [[nodiscard]] std::uint64_t capped_frames() const { return m_capped_frames; }
+    [[nodiscard]] std::uint64_t capped_frames() const { return m_run.capped_frames; }
     /// Steps returned by every advance() so far (simulated time = total_steps() * step_ns()).
-    [[nodiscard]] std::uint64_t total_steps() const { return m_total_steps; }
+    [[nodiscard]] std::uint64_t total_steps() const { return m_run.total_steps; }
     /// Empties the accumulator and the counters; the rate and cap stay.
-    void reset();
+    void reset() { m_run = {}; }
 
   private:
+    // What reset() clears.
+    struct Run {
+        std::int64_t accumulator_ns = 0;
+        int last_steps = 0;
+        std::int64_t last_dropped_ns = 0;
+        std::int64_t dropped_ns = 0;
+        std::uint64_t capped_frames = 0;
+        std::uint64_t total_steps = 0;
+    };
     std::int64_t m_step_ns;
     int m_max_steps;
-    std::int64_t m_accumulator_ns = 0;
-    int m_last_steps = 0;
-    std::int64_t m_last_dropped_ns = 0;
-    std::int64_t m_dropped_ns = 0;
-    std::uint64_t m_capped_frames = 0;
-    std::uint64_t m_total_steps = 0;
+    Run m_run;
 };
 
 } // namespace ink::timing

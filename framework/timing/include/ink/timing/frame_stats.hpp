@@ -30,9 +30,9 @@ class FrameStats {
     [[nodiscard]] FrameSummary total() const;
 
     /// Frames added since construction or reset().
-    [[nodiscard]] std::uint64_t frame_count() const { return m_count; }
+    [[nodiscard]] std::uint64_t frame_count() const { return m_run.count; }
     /// The most recent frame's duration; 0 before the first frame.
-    [[nodiscard]] std::int64_t last_ns() const { return m_last_ns; }
+    [[nodiscard]] std::int64_t last_ns() const { return m_run.last_ns; }
     /// The rolling window's length in frames.
     [[nodiscard]] std::size_t window_capacity() const { return m_window.capacity(); }
     /// The budget in milliseconds, as given.
@@ -45,18 +45,22 @@ class FrameStats {
     [[nodiscard]] const DurationHistogram& histogram() const { return m_histogram; }
 
   private:
+    // Whole-run totals: what reset() clears besides the window and the histogram.
+    struct Run {
+        std::uint64_t count = 0;
+        std::int64_t sum_ns = 0;
+        std::int64_t min_ns = 0;
+        std::int64_t max_ns = 0;
+        std::int64_t last_ns = 0;
+        std::uint64_t over_budget = 0;
+        double welford_mean_ns = 0.0; // running mean and sum of squared deviations
+        double welford_m2 = 0.0;
+    };
     double m_budget_ms;
     std::int64_t m_budget_ns;
     RollingWindow m_window;
     DurationHistogram m_histogram;
-    std::uint64_t m_count = 0;
-    std::int64_t m_sum_ns = 0;
-    std::int64_t m_min_ns = 0;
-    std::int64_t m_max_ns = 0;
-    std::int64_t m_last_ns = 0;
-    std::uint64_t m_over_budget = 0;
-    double m_welford_mean_ns = 0.0; // running mean and sum of squared deviations
-    double m_welford_m2 = 0.0;
+    Run m_run;
 };
 
 } // namespace ink::timing
