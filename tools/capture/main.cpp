@@ -204,18 +204,11 @@ int main(int argc, char** argv) {
     app.add_option("--rounds", opt.rounds, "rounds; each measures every style once, in turn")
         ->check(CLI::Range(1, 10000))
         ->capture_default_str();
-    app.add_option("--width", opt.width, "render width in pixels")
-        ->check(CLI::Range(1u, 16384u))
-        ->capture_default_str();
-    app.add_option("--height", opt.height, "render height in pixels")
-        ->check(CLI::Range(1u, 16384u))
-        ->capture_default_str();
-    app.add_option("--device", opt.device,
-                   "Vulkan device: cpu (lavapipe), gpu, or part of its name (env INK_DEVICE)");
+    ink::tools::add_size_options(app, opt.width, opt.height, "render");
+    ink::tools::add_device_option(app, opt.device);
     app.add_option("--seed", opt.seed, "phase of the camera orbit (same seed, same frames)")
         ->capture_default_str();
-    app.add_flag("--validate", opt.validate,
-                 "enable the Vulkan validation layer; any warning or error fails the run");
+    ink::tools::add_validate_flag(app, opt.validate);
     app.add_option("--out", opt.out, "report folder (created when missing)")->required();
     if (auto code = ink::tools::parse_cli(app, argc, argv)) {
         return *code;

@@ -180,18 +180,11 @@ int main(int argc, char** argv) {
     cli.add_option("--outline", opt.outline, "outline method: none (hull, edges, both: not built)")
         ->check(CLI::IsMember({"none", "hull", "edges", "both"}))
         ->capture_default_str();
-    cli.add_option("--width", opt.width, "image width in pixels")
-        ->check(CLI::Range(1u, 16384u))
-        ->capture_default_str();
-    cli.add_option("--height", opt.height, "image height in pixels")
-        ->check(CLI::Range(1u, 16384u))
-        ->capture_default_str();
+    ink::tools::add_size_options(cli, opt.width, opt.height, "image");
     cli.add_flag("--hud", opt.hud, "draw the statistics overlay (FPS, frame and GPU pass times)");
     cli.add_option("--out", opt.out, "output image (.png)")->capture_default_str();
-    cli.add_flag("--validate", opt.validate,
-                 "enable the Vulkan validation layer; any warning or error fails the run");
-    cli.add_option("--device", opt.device,
-                   "Vulkan device: cpu (lavapipe), gpu, or part of its name (env INK_DEVICE)");
+    ink::tools::add_validate_flag(cli, opt.validate);
+    ink::tools::add_device_option(cli, opt.device);
     cli.add_option("--falloff-k", opt.falloff_k,
                    "k of the default lights' diffuse fall-off DFO = min(k/r^2, 1)")
         ->check(CLI::PositiveNumber)

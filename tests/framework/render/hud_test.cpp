@@ -1,6 +1,7 @@
 // The HUD on lavapipe with validation on: it changes the frame only inside its panel, draws
 // legible text, compiles nothing mid-run, looks the same on sRGB outputs, and a 1280x720
 // screenshot with live figures is written for a person to look at.
+#include "hud_figures.hpp"
 #include "render_fixture.hpp"
 
 #include <ink/timing/clock.hpp>
@@ -19,24 +20,6 @@ namespace {
 using namespace ink;
 
 using Hud = test::RenderTest;
-
-render::HudFigures sample_figures() {
-    render::HudFigures f;
-    f.device = "test device";
-    f.styles = {"plain"};
-    f.frames = 240;
-    f.fps = 60.0;
-    f.mean_ms = 16.67;
-    f.p99_ms = 17.5;
-    f.gpu_state = timing::GpuTimingState::Available;
-    f.gpu_frame = 100;
-    f.gpu_latency = 2;
-    f.passes = {{"scene", 1.5, 1.4}, {"composite", 0.3, 0.3}, {"hud", 0.1, 0.1}};
-    f.commands_frame = 101;
-    f.commands = {2, 2, 4, 9216};
-    f.hud_commands = {1, 1, 1, 1000};
-    return f;
-}
 
 struct Diff {
     std::size_t pixels = 0;
@@ -76,7 +59,7 @@ std::size_t bright_pixels(const gpu::HostImage& img, const render::HudRect& r, i
 TEST_F(Hud, ChangesPixelsOnlyInsideItsPanel) {
     gpu::OffscreenPresenter presenter(device(), {1280, 720});
     make_hud(presenter.format());
-    m_hud->set_figures(sample_figures());
+    m_hud->set_figures(test::known_hud_figures());
     auto without = frame(presenter, nullptr, true);
     m_renderer->set_overlay(m_hud->overlay());
     auto with = frame(presenter, nullptr, true);
@@ -106,7 +89,7 @@ TEST_F(Hud, ChangesPixelsOnlyInsideItsPanel) {
 TEST_F(Hud, DisabledHudLeavesTheFrameAloneAndCompilesNothingMidRun) {
     gpu::OffscreenPresenter presenter(device(), {320, 180});
     make_hud(presenter.format());
-    render::HudFigures f = sample_figures();
+    render::HudFigures f = test::known_hud_figures();
     m_hud->set_figures(f);
     auto plain = frame(presenter, nullptr, true);
     const std::uint64_t pipelines = device().pipelines_created();
@@ -136,7 +119,7 @@ TEST_F(Hud, PanelLooksTheSameOnSrgbOutputs) {
     make_hud(unorm.format());
     ASSERT_TRUE(m_hud->prepare(srgb.format()));
     EXPECT_EQ(m_hud->prepared_formats(), 2u);
-    m_hud->set_figures(sample_figures());
+    m_hud->set_figures(test::known_hud_figures());
     m_renderer->set_overlay(m_hud->overlay());
     auto a = frame(unorm, nullptr, true);
     auto b = frame(srgb, nullptr, true);

@@ -1,5 +1,7 @@
 // The HUD's text without a GPU: what each line says for known figures, "n/a" where a figure
 // does not exist, and the figures a FrameProfiler hands the HUD.
+#include "hud_figures.hpp"
+
 #include <ink/render/frame_profiler.hpp>
 #include <ink/render/hud.hpp>
 #include <ink/timing/clock.hpp>
@@ -28,24 +30,6 @@ std::vector<std::string> texts(const HudFigures& f) {
     return out;
 }
 
-HudFigures known_figures() {
-    HudFigures f;
-    f.device = "llvmpipe (LLVM 15.0.6, 256 bits)";
-    f.styles = {"plain", "cel-hsl"};
-    f.frames = 240;
-    f.fps = 59.94;
-    f.mean_ms = 16.683;
-    f.p99_ms = 18.256;
-    f.gpu_state = timing::GpuTimingState::Available;
-    f.gpu_frame = 1234;
-    f.gpu_latency = 2;
-    f.passes = {{"scene", 1.2344, 1.2001}, {"composite", 0.25, 0.2449}, {"hud", 0.05, 0.051}};
-    f.commands_frame = 1235;
-    f.commands = {12, 3, 14, 123456};
-    f.hud_commands = {1, 1, 1, 2000};
-    return f;
-}
-
 TEST(HudText, KnownFiguresGiveTheseLines) {
     const std::vector<std::string> expected = {
         "llvmpipe (LLVM 15.0.6, 256 bits)",
@@ -60,11 +44,11 @@ TEST(HudText, KnownFiguresGiveTheseLines) {
         "draws  12 (hud 1)  triangles 123456",
         "binds  pipeline 3  descriptor 14",
     };
-    EXPECT_EQ(texts(known_figures()), expected);
+    EXPECT_EQ(texts(test::known_hud_figures()), expected);
 }
 
 TEST(HudText, ColumnsOfThePassTableLineUp) {
-    const auto lines = texts(known_figures());
+    const auto lines = texts(test::known_hud_figures());
     const std::size_t header = lines[4].find("last") + 4;
     for (std::size_t i = 5; i <= 8; ++i) {
         EXPECT_EQ(lines[i].find_first_of("0123456789") + 5, header) << lines[i];
@@ -72,7 +56,7 @@ TEST(HudText, ColumnsOfThePassTableLineUp) {
 }
 
 TEST(HudText, MissingFiguresShowNotApplicableNeverZero) {
-    HudFigures f = known_figures();
+    HudFigures f = test::known_hud_figures();
     f.styles.clear();
     f.frames = 0;
     f.fps = 0.0;
@@ -108,7 +92,7 @@ TEST(HudText, MissingFiguresShowNotApplicableNeverZero) {
 }
 
 TEST(HudText, OnePassUnavailableMakesTheTotalUnavailable) {
-    HudFigures f = known_figures();
+    HudFigures f = test::known_hud_figures();
     f.passes[2].last_ms = NaN;
     const auto lines = texts(f);
     EXPECT_EQ(lines[7], "  hud           n/a   0.051");

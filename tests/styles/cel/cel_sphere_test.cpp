@@ -17,6 +17,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
 
 namespace {
 
@@ -63,6 +64,11 @@ class CelSphere : public test::CelRenderTest {
         draws.sort();
         return render(draws, m_view, lights, {WIDTH, HEIGHT});
     }
+
+    // Renders the spheres plain and in cel_hsl_4() under the studio lights and checks them with
+    // check_hsl_spheres; the frames are saved as sphere_plain<suffix>, sphere_cel_hsl_4<suffix>.
+    void check_hsl_against_plain(const std::string& suffix, float level_tolerance,
+                                 float hue_quantum);
 
     MeshHandle m_mesh;
     render::RenderView m_view;
@@ -167,7 +173,8 @@ void check_hsl_spheres(const test::SceneFrame& plain, const test::SceneFrame& ce
     }
 }
 
-TEST_F(CelSphere, CelHslFourShadesShowsAtMostFiveLightnessLevelsAndThePlainHue) {
+void CelSphere::check_hsl_against_plain(const std::string& suffix, float level_tolerance,
+                                        float hue_quantum) {
     const auto lights = studio_lights();
     scene::Style plain;
     plain.model = ShadingModel::Plain;
@@ -176,25 +183,20 @@ TEST_F(CelSphere, CelHslFourShadesShowsAtMostFiveLightnessLevelsAndThePlainHue) 
     const test::SceneFrame b = spheres(hsl, lights);
     ASSERT_FALSE(a.color.bytes.empty());
     ASSERT_FALSE(b.color.bytes.empty());
-    test::save_test_image(a.color, "sphere_plain");
-    test::save_test_image(b.color, "sphere_cel_hsl_4");
-    check_hsl_spheres(a, b, hsl, 2.0f / 255.0f, 1.0f / 255.0f);
+    ASSERT_EQ(b.color.format, color_format());
+    test::save_test_image(a.color, "sphere_plain" + suffix);
+    test::save_test_image(b.color, "sphere_cel_hsl_4" + suffix);
+    check_hsl_spheres(a, b, hsl, level_tolerance, hue_quantum);
+}
+
+TEST_F(CelSphere, CelHslFourShadesShowsAtMostFiveLightnessLevelsAndThePlainHue) {
+    check_hsl_against_plain("", 2.0f / 255.0f, 1.0f / 255.0f);
 }
 
 TEST_F(CelSphereHalfFloat, CelHslHueIsWithinTwoDegreesOfPlainBeforeEightBitStorage) {
-    const auto lights = studio_lights();
-    scene::Style plain;
-    plain.model = ShadingModel::Plain;
-    const scene::Style hsl = cel_hsl_4();
-    const test::SceneFrame a = spheres(plain, lights);
-    const test::SceneFrame b = spheres(hsl, lights);
-    ASSERT_FALSE(a.color.bytes.empty());
-    ASSERT_FALSE(b.color.bytes.empty());
-    ASSERT_EQ(b.color.format, gpu::Format::RGBA16Float);
-    test::save_test_image(b.color, "sphere_cel_hsl_4_half");
     // Half floats keep 11 significant bits: at most 0.3 degree of hue at chroma 0.1, which the
     // strict 2 degrees has to absorb.
-    check_hsl_spheres(a, b, hsl, 1e-3f, 0.0f);
+    check_hsl_against_plain("_half", 1e-3f, 0.0f);
 }
 
 // Directional light only, no ambient, so the band intensity is srgb_encode(N.L).

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <set>
+#include <sys/wait.h>
 
 namespace {
 

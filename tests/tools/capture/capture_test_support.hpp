@@ -13,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -21,7 +20,7 @@ namespace ink::capture_test {
 
 namespace fs = std::filesystem;
 
-inline const fs::path TOOL = fs::path(INK_BINARY_DIR) / "bin" / "inkwell-capture";
+inline const fs::path TOOL = test::tool_path("inkwell-capture");
 
 /// A fresh, empty folder under the temp directory, unique to this process (ctest runs every
 /// test in a process of its own, possibly in parallel).

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -31,18 +30,14 @@ ink::test::ToolResult render(const fs::path& scene, const fs::path& out,
                                "INK_LOG_LEVEL=warn");
 }
 
-fs::path temp_png(const std::string& tag) {
-    return fs::temp_directory_path() /
-           ("inkwell-corpus-" + std::to_string(::getpid()) + "-" + tag + ".png");
-}
-
 void validator_files(Expectation wanted) {
     const fs::path root = ink::test::corpus_dir() / "gltf-validator" / "test";
     if (!fs::is_directory(root)) {
         GTEST_SKIP() << "no glTF-Validator corpus at " << root;
     }
     std::size_t checked = 0;
-    const fs::path out = temp_png(wanted == Expectation::Refuse ? "refused" : "valid");
+    const fs::path out =
+        ink::test::unique_temp(wanted == Expectation::Refuse ? "refused.png" : "valid.png");
     for (const fs::path& asset : ink::test::gltf_files(root)) {
         std::string codes;
         if (ink::test::validator_expectation(asset, &codes) != wanted) {
@@ -102,7 +97,7 @@ TEST(RenderCorpus, RealModelsRenderPicturesThatShowThem) {
     std::size_t models = 0;
     for (const fs::path& model : ink::test::gltf_files(root)) {
         ++models;
-        const fs::path out = temp_png("model");
+        const fs::path out = ink::test::unique_temp("model.png");
         const ink::test::ToolResult r = render(model, out, "320 180");
         EXPECT_EQ(r.code, 0) << model << ": " << r.all();
         if (r.code == 0) {
@@ -120,7 +115,7 @@ TEST(RenderCorpus, AssimpSampleModelsRenderPicturesThatShowThemOrAreRefused) {
     }
     std::size_t rendered = 0;
     for (const fs::path& model : ink::test::gltf_files(root)) {
-        const fs::path out = temp_png("assimp");
+        const fs::path out = ink::test::unique_temp("assimp.png");
         fs::remove(out);
         const ink::test::ToolResult r = render(model, out, "160 90");
         // Broken samples (IndexOutOfRange, SchemaFailures, Draco, ...) are refused with 2;

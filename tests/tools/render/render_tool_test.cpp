@@ -12,7 +12,6 @@
 #include <iterator>
 #include <map>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -31,26 +30,18 @@ int run(const std::string& args, std::string* output = nullptr) {
 }
 
 using Image = ink::test::RgbaImage;
-
-Image load(const fs::path& path) {
-    Image img = ink::test::load_rgba(path);
-    return img;
-}
-
-fs::path temp(const std::string& name) {
-    return fs::temp_directory_path() /
-           ("inkwell-render-test-" + std::to_string(::getpid()) + "-" + name);
-}
+using ink::test::load_rgba;
+using ink::test::unique_temp;
 
 TEST(RenderTool, TorusIsLitFromTheLightsSideOnAWhiteBackground) {
-    const fs::path out = temp("torus.png");
+    const fs::path out = unique_temp("torus.png");
     fs::remove(out);
     std::string log;
     ASSERT_EQ(run("--mesh torus --width 1280 --height 720 --validate --out " + out.string(), &log),
               0)
         << log;
     EXPECT_NE(log.find(out.string()), std::string::npos) << "prints the path it wrote";
-    const Image img = load(out);
+    const Image img = load_rgba(out);
     ASSERT_EQ(img.width, 1280);
     ASSERT_EQ(img.height, 720);
     // Background where there is no geometry: the corners are paper white.
@@ -98,14 +89,14 @@ TEST(RenderTool, TorusIsLitFromTheLightsSideOnAWhiteBackground) {
 
 TEST(RenderTool, BadArgumentsExitWithTwoAndOneLine) {
     std::string log;
-    EXPECT_EQ(run("--mesh teapot --out " + temp("x.png").string(), &log), 2);
+    EXPECT_EQ(run("--mesh teapot --out " + unique_temp("x.png").string(), &log), 2);
     EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
     EXPECT_EQ(run("--width 0", &log), 2);
     EXPECT_EQ(run("--no-such-flag", &log), 2);
-    EXPECT_EQ(run("--style no-such-style --out " + temp("x.png").string(), &log), 2);
+    EXPECT_EQ(run("--style no-such-style --out " + unique_temp("x.png").string(), &log), 2);
     EXPECT_NE(log.find("no-such-style"), std::string::npos) << log;
     // Styles the schema knows but no program draws yet say so, not "unknown".
-    EXPECT_EQ(run("--mesh sphere --style hatch --out " + temp("x.png").string(), &log), 2);
+    EXPECT_EQ(run("--mesh sphere --style hatch --out " + unique_temp("x.png").string(), &log), 2);
     EXPECT_NE(log.find("hatch: not built yet"), std::string::npos) << log;
 }
 
@@ -114,7 +105,7 @@ TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
     EXPECT_EQ(run("--mesh cube --out /nonexistent-dir/x.png", &log), 2);
     EXPECT_NE(log.find("/nonexistent-dir"), std::string::npos) << log;
     EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
-    const fs::path dir = temp("is-a-dir.png");
+    const fs::path dir = unique_temp("is-a-dir.png");
     fs::create_directories(dir);
     EXPECT_EQ(run("--mesh cube --out " + dir.string(), &log), 2);
     fs::remove_all(dir);
@@ -131,14 +122,14 @@ TEST(RenderTool, HelpDocumentsEveryFlag) {
 
 TEST(RenderTool, EveryBuiltInMeshRenders) {
     for (const char* mesh : {"sphere", "torus", "cube", "plane"}) {
-        const fs::path out = temp(std::string(mesh) + ".png");
+        const fs::path out = unique_temp(std::string(mesh) + ".png");
         std::string log;
         ASSERT_EQ(run(std::string("--mesh ") + mesh + " --width 160 --height 90 --validate --out " +
                           out.string(),
                       &log),
                   0)
             << log;
-        const Image img = load(out);
+        const Image img = load_rgba(out);
         ASSERT_EQ(img.width, 160);
         std::size_t covered = 0;
         for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
@@ -156,11 +147,11 @@ TEST(RenderTool, SceneNodeExtrasMixStyles) {
     const std::string size = " --width 960 --height 400 --validate --out ";
     std::map<std::string, Image> images;
     for (const std::string style : {"", "plain", "cel-rgb"}) {
-        const fs::path out = temp("style-mix-" + (style.empty() ? "own" : style) + ".png");
+        const fs::path out = unique_temp("style-mix-" + (style.empty() ? "own" : style) + ".png");
         const std::string flag = style.empty() ? "" : " --style " + style;
         std::string log;
         ASSERT_EQ(run("--scene " + scene + flag + size + out.string(), &log), 0) << log;
-        images[style] = load(out);
+        images[style] = load_rgba(out);
         ASSERT_EQ(images[style].width, 960);
         fs::remove(out);
     }
@@ -195,9 +186,9 @@ TEST(RenderTool, SceneWithAStyleNotBuiltIsRefused) {
     const std::size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos);
     text.replace(at, from.size(), "\"style\": \"hatch\"");
-    const fs::path scene = temp("hatch.gltf");
+    const fs::path scene = unique_temp("hatch.gltf");
     std::ofstream(scene) << text;
-    const fs::path out = temp("hatch.png");
+    const fs::path out = unique_temp("hatch.png");
     std::string log;
     EXPECT_EQ(run("--scene " + scene.string() + " --out " + out.string(), &log), 2);
     EXPECT_NE(log.find("style 'hatch' is not built"), std::string::npos) << log;

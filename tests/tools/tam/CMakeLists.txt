@@ -11,7 +11,8 @@ if(INK_BUILD_TESTS)
     ink_add_test(tam_assets_tests SOURCES tam_assets_test.cpp LIBS ink::tam LABELS loader
         TIMEOUT 900)
 
-    ink_add_test(tam_cli_tests SOURCES cli_test.cpp LIBS ink::tam LABELS tool TIMEOUT 300)
+    ink_add_test(tam_cli_tests SOURCES cli_test.cpp LIBS ink::tam ink::test_corpus LABELS tool
+        TIMEOUT 300)
     add_dependencies(tam_cli_tests inkwell-tam)
 endif()
 

@@ -1,52 +1,22 @@
 // inkwell-tam end to end: flags, exit codes, output folder, summary line.
 #include <ink/tam/tam.hpp>
+#include <ink/test/tool_process.hpp>
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using ToolRun = ink::test::ToolResult;
 
-// Runs the tool with stdout and stderr captured to files (stdout is not a terminal).
 ToolRun run(const std::string& args) {
-    // One folder per test: ctest runs the tests of this file in parallel.
-    const fs::path dir = fs::path(INK_BINARY_DIR) / "test-tam-cli" /
-                         ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::create_directories(dir);
-    const std::string tool = std::string(INK_BINARY_DIR) + "/bin/inkwell-tam";
-    const std::string cmd =
-        tool + " " + args + " >" + (dir / "out.txt").string() + " 2>" + (dir / "err.txt").string();
-    ToolRun r;
-    const int raw = std::system(cmd.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    auto slurp = [](const fs::path& p) {
-        std::string s;
-        if (FILE* f = std::fopen(p.c_str(), "rb")) {
-            std::array<char, 4096> buf{};
-            std::size_t n = 0;
-            while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
-                s.append(buf.data(), n);
-            }
-            std::fclose(f);
-        }
-        return s;
-    };
-    r.out = slurp(dir / "out.txt");
-    r.err = slurp(dir / "err.txt");
-    return r;
+    return ink::test::run_tool(ink::test::tool_path("inkwell-tam"), args);
 }
 
 int lines(const std::string& s) {
@@ -59,7 +29,7 @@ int lines(const std::string& s) {
 
 TEST(InkwellTamCli, HelpDocumentsEveryFlag) {
     const ToolRun r = run("--help");
-    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.code, 0);
     for (const char* flag :
          {"--out", "--style", "--tones", "--levels", "--size", "--candidates", "--seed", "--order",
           "hatch", "crosshatch", "stipple", "splotch", "forward", "reverse"}) {
@@ -76,7 +46,7 @@ TEST(InkwellTamCli, BadArgumentsPrintOneLineAndExitTwo) {
         "--candidates",           "--frobnicate",         ""};
     for (const std::string& args : cases) {
         const ToolRun r = run(args);
-        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_EQ(r.code, 2) << args;
         EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
         EXPECT_EQ(r.err.rfind("inkwell-tam: ", 0), 0u) << r.err;
     }
@@ -90,7 +60,7 @@ TEST(InkwellTamCli, WritesTheFolderAndOneSummaryLine) {
         run("--out " + out.string() +
             " --style stipple --tones 3 --levels 2 --size 64 --candidates 50 --seed 9 "
             "--order=reverse");
-    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(lines(r.out), 1) << r.out;
     EXPECT_EQ(r.out.find('\r'), std::string::npos) << "no progress bar when not a terminal";
     EXPECT_NE(r.out.find("stipple reverse"), std::string::npos) << r.out;
@@ -111,7 +81,7 @@ TEST(InkwellTamCli, UnwritableOutputFailsWithOneLine) {
     std::fclose(f);
     const ToolRun r =
         run("--out " + (blocker / "sub").string() + " --size 32 --levels 1 --tones 1");
-    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.code, 0);
     EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 

@@ -145,12 +145,14 @@ TEST(Stroke, MaxPixelsBoundsEveryShape) {
 
 TEST(Rng, SequenceIsFixedAcrossPlatforms) {
     // xoshiro256** seeded by splitmix64(0): golden values keep the PNGs reproducible.
-    Rng r(0);
-    const std::uint64_t first = r.next_u64();
-    Rng again(0);
-    EXPECT_EQ(again.next_u64(), first);
     std::uint64_t sm = 0;
     EXPECT_EQ(splitmix64(sm), 0xe220a8397b1dcdafull);
+    // The first outputs of the reference xoshiro256** from that seeding (worked out apart from
+    // this code).
+    Rng r(0);
+    EXPECT_EQ(r.next_u64(), 0x99ec5f36cb75f2b4ull);
+    EXPECT_EQ(r.next_u64(), 0xbf6e1f784956452aull);
+    EXPECT_EQ(r.next_u64(), 0x1a5f849d4933e6e0ull);
     for (int i = 0; i < 1000; ++i) {
         const double u = r.uniform();
         EXPECT_GE(u, 0.0);

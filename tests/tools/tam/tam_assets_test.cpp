@@ -48,6 +48,7 @@ TEST_P(DefaultTam, IsReproducedByTheGeneratorByteForByte) {
     p.targets.clear();
     auto fresh = generate_tam(p);
     ASSERT_TRUE(fresh.ok());
+    ASSERT_EQ(fresh->images.size(), committed->images.size());
     for (std::size_t i = 0; i < fresh->images.size(); ++i) {
         EXPECT_EQ(fresh->images[i].pixels, committed->images[i].pixels) << "image " << i;
     }

@@ -63,6 +63,7 @@ TEST(TamIo, SaveWritesNamedPngsAndJsonThatLoadBack) {
     EXPECT_EQ(loaded->params.tones, 3);
     EXPECT_EQ(loaded->params.levels, 2);
     EXPECT_EQ(loaded->params.seed, 3u);
+    ASSERT_EQ(loaded->images.size(), small_tam().images.size());
     for (std::size_t i = 0; i < loaded->images.size(); ++i) {
         EXPECT_EQ(loaded->images[i].pixels, small_tam().images[i].pixels);
         EXPECT_NEAR(loaded->images[i].measured, small_tam().images[i].measured, 1e-9);

@@ -77,11 +77,10 @@ std::optional<Style> parse_style(std::string_view name) {
 }
 
 std::optional<Order> parse_order(std::string_view name) {
-    if (name == "forward") {
-        return Order::Forward;
-    }
-    if (name == "reverse") {
-        return Order::Reverse;
+    for (Order o : {Order::Forward, Order::Reverse}) {
+        if (to_string(o) == name) {
+            return o;
+        }
     }
     return std::nullopt;
 }

@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace ink::tools {
@@ -14,5 +16,15 @@ std::optional<int> parse_cli(CLI::App& app, int argc, char** argv);
 
 /// Prints "<tool>: <message>" on stderr and returns `code` (for `return fail(...)`).
 int fail(std::string_view tool, std::string_view message, int code = 2);
+
+/// Adds --width and --height ("<what> width in pixels", 1..16384, defaults shown).
+void add_size_options(CLI::App& app, std::uint32_t& width, std::uint32_t& height,
+                      const std::string& what);
+
+/// Adds --device: cpu (lavapipe), gpu, or part of a device name.
+void add_device_option(CLI::App& app, std::string& device);
+
+/// Adds --validate: the Vulkan validation layer on, any message fails the run.
+void add_validate_flag(CLI::App& app, bool& validate);
 
 } // namespace ink::tools

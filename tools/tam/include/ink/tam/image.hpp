@@ -17,11 +17,6 @@ struct GreyImage {
     std::vector<std::uint8_t> pixels; ///< width * height grey values
 };
 
-/// Ink coverage of one grey value: 0 = white paper, 1 = full ink.
-constexpr double ink_of(std::uint8_t grey) {
-    return 1.0 - static_cast<double>(grey) / 255.0;
-}
-
 /// Grey value of an ink coverage in [0, 1], rounded to nearest (monotone, so nesting survives).
 std::uint8_t grey_of(double ink);
 
