@@ -28,22 +28,6 @@ bool same_sampler(const scene::SamplerData& a, const scene::SamplerData& b) {
            a.mipmaps == b.mipmaps;
 }
 
-// The root and everything below it: every entity import_scene created, per-primitive children
-// included. Iterative, so depth never costs stack.
-std::vector<ecs::Entity> subtree(ecs::World& world, ecs::Entity root) {
-    std::vector<ecs::Entity> out;
-    std::vector<ecs::Entity> stack{root};
-    while (!stack.empty()) {
-        const ecs::Entity e = stack.back();
-        stack.pop_back();
-        out.push_back(e);
-        if (const auto* children = world.try_get<scene::Children>(e)) {
-            stack.insert(stack.end(), children->entities.rbegin(), children->entities.rend());
-        }
-    }
-    return out;
-}
-
 } // namespace
 
 Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
@@ -103,7 +87,7 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     if (!imported) {
         return imported.error();
     }
-    info.entities = subtree(app.world(), imported->root);
+    info.entities = scene::subtree(app.world(), imported->root);
     info.triangles = model->triangle_count;
     info.has_camera = imported->camera != ecs::NULL_ENTITY;
     info.camera_target = (model->bounds_min + model->bounds_max) * 0.5f;

@@ -264,21 +264,26 @@ void clear_parent(ecs::World& world, ecs::Entity child, Reparent mode) {
     }
 }
 
-void destroy_recursive(ecs::World& world, ecs::Entity root) {
-    if (!world.valid(root)) {
-        return;
-    }
+std::vector<ecs::Entity> subtree(const ecs::World& world, ecs::Entity root) {
     std::vector<ecs::Entity> order;
+    if (!world.valid(root)) {
+        return order;
+    }
     std::vector<ecs::Entity> stack{root};
     while (!stack.empty()) {
         const ecs::Entity e = stack.back();
         stack.pop_back();
         order.push_back(e);
         if (const Children* children = world.try_get<Children>(e)) {
-            stack.insert(stack.end(), children->entities.begin(), children->entities.end());
+            stack.insert(stack.end(), children->entities.rbegin(), children->entities.rend());
         }
     }
-    for (ecs::Entity e : order) { // parents first: their hooks orphan the rest cheaply
+    return order;
+}
+
+void destroy_recursive(ecs::World& world, ecs::Entity root) {
+    for (ecs::Entity e :
+         subtree(world, root)) { // parents first: their hooks orphan the rest cheaply
         if (world.valid(e)) {
             world.destroy(e);
         }

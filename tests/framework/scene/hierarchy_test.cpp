@@ -51,6 +51,21 @@ TEST_F(SceneHierarchy, SetParentLinksBothSides) {
     EXPECT_TRUE(kids(world, b).empty());
 }
 
+TEST_F(SceneHierarchy, SubtreeListsParentsBeforeChildrenInAttachmentOrder) {
+    const Entity root = node();
+    const Entity a = node();
+    const Entity b = node();
+    const Entity c = node();
+    const Entity other = node();
+    ASSERT_TRUE(set_parent(world, a, root).ok());
+    ASSERT_TRUE(set_parent(world, b, root).ok());
+    ASSERT_TRUE(set_parent(world, c, a).ok());
+    EXPECT_EQ(subtree(world, root), (std::vector<Entity>{root, a, c, b}));
+    EXPECT_EQ(subtree(world, other), (std::vector<Entity>{other}));
+    world.destroy(other);
+    EXPECT_TRUE(subtree(world, other).empty());
+}
+
 TEST_F(SceneHierarchy, CyclesAreRejectedAndNothingChanges) {
     const Entity a = node();
     const Entity b = node();

@@ -53,6 +53,9 @@ void clear_parent(ecs::World& world, ecs::Entity child, Reparent mode = Reparent
 /// Whether `ancestor` is a (strict) ancestor of `e`.
 [[nodiscard]] bool is_ancestor(const ecs::World& world, ecs::Entity ancestor, ecs::Entity e);
 
+/// `root` and all its descendants, each parent before its children (empty for a stale root).
+[[nodiscard]] std::vector<ecs::Entity> subtree(const ecs::World& world, ecs::Entity root);
+
 /// Destroys `root` and all its descendants.
 void destroy_recursive(ecs::World& world, ecs::Entity root);
 
