@@ -82,7 +82,8 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
 
 } // namespace
 
-PipelineKey object_key_flags(const MaterialInfo& material, const glm::mat4& world) {
+PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
+                             const glm::mat4& world) {
     PipelineKey key;
     key.pass = static_cast<std::uint8_t>(PassKind::Scene);
     if (material.data.double_sided) {
@@ -96,6 +97,10 @@ PipelineKey object_key_flags(const MaterialInfo& material, const glm::mat4& worl
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.
     if (glm::determinant(glm::mat3(world)) < 0.0f) {
         key.flags |= KEY_FRONT_CLOCKWISE;
+    }
+    // Styles that lay textures on surfaces choose other coordinates for such meshes.
+    if (!mesh.has_uv) {
+        key.flags |= KEY_NO_UV;
     }
     return key;
 }
@@ -143,7 +148,8 @@ std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) cons
             if (!r.mesh.valid()) {
                 return;
             }
-            const PipelineKey base = object_key_flags(m_renderer.material(r.material), wt.matrix);
+            const PipelineKey base = object_key_flags(m_renderer.material(r.material),
+                                                      m_renderer.mesh(r.mesh), wt.matrix);
             if (std::find(flag_sets.begin(), flag_sets.end(), base) == flag_sets.end()) {
                 flag_sets.push_back(base);
             }
@@ -155,8 +161,10 @@ std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) cons
             }
         });
     if (flag_sets.empty()) {
-        flag_sets.push_back(
-            object_key_flags(m_renderer.material(m_renderer.default_material()), glm::mat4(1.0f)));
+        MeshInfo with_uv;
+        with_uv.has_uv = true;
+        flag_sets.push_back(object_key_flags(m_renderer.material(m_renderer.default_material()),
+                                             with_uv, glm::mat4(1.0f)));
     }
     for (const PipelineKey& base : flag_sets) {
         for (std::size_t s = 0; s < styles.size(); ++s) {
@@ -286,7 +294,7 @@ void StyleSystem::prepare(ecs::World& world, FrameScene& frame) {
             }
             const MaterialInfo& material = renderer.material(r.material);
             DrawItem item;
-            item.key = object_key_flags(material, wt.matrix);
+            item.key = object_key_flags(material, mesh, wt.matrix);
             item.key.style = id;
             item.key.style_bits = program->key_bits(world, e);
             item.mesh = r.mesh;

@@ -24,6 +24,7 @@ enum PipelineFlags : std::uint8_t {
     KEY_DOUBLE_SIDED = 1u << 1,    ///< no culling
     KEY_ALPHA_BLEND = 1u << 2,     ///< blended (drawn after opaque objects)
     KEY_ALPHA_MASK = 1u << 3,      ///< alpha tested against the material's cutoff
+    KEY_NO_UV = 1u << 4,           ///< the mesh has no texture coordinates (vertex layout bit)
 };
 
 /// PipelineKey::targets bits: the scene targets a pipeline writes besides colour and depth.

@@ -16,10 +16,12 @@ namespace ink::render {
 
 class Renderer;
 struct MaterialInfo;
+struct MeshInfo;
 
 /// The pipeline flags of an object: double-sided, blended or alpha-tested material, mirrored
-/// world matrix. Style, bits, pass and targets are the caller's to set.
-PipelineKey object_key_flags(const MaterialInfo& material, const glm::mat4& world);
+/// world matrix, a mesh without UVs. Style, bits, pass and targets are the caller's to set.
+PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
+                             const glm::mat4& world);
 
 /// The render_prepare system. Holds the renderer it resolves meshes, materials and pipelines
 /// with; register it with `schedule.add_system(Stage::RenderPrepare, "style_system",
