@@ -70,6 +70,11 @@ Renderer::~Renderer() {
     for (gpu::ImageId t : m_textures) {
         m_device.destroy(t);
     }
+    for (const FrameTexture& t : m_frame_textures) {
+        if (t.image.valid()) {
+            m_device.destroy(t.image);
+        }
+    }
     for (MaterialInfo& m : m_materials) {
         m_device.destroy(m.set);
     }
@@ -158,6 +163,20 @@ Result<MaterialHandle> Renderer::add_material(const scene::MaterialData& materia
     info.set = *set;
     m_materials.push_back(std::move(info));
     return MaterialHandle{static_cast<std::uint32_t>(m_materials.size() - 1), 1};
+}
+
+void Renderer::set_frame_texture(std::uint32_t slot, gpu::ImageId image, gpu::SamplerId sampler) {
+    INK_CHECK(slot < FRAME_TEXTURES, "set_frame_texture: slot out of range");
+    FrameTexture& t = m_frame_textures[slot];
+    if (t.image.valid() && t.image != image) {
+        m_device.destroy(t.image); // deferred: frames in flight may still sample it
+    }
+    t = {image, sampler};
+}
+
+gpu::ImageId Renderer::frame_texture(std::uint32_t slot) const {
+    INK_CHECK(slot < FRAME_TEXTURES, "frame_texture: slot out of range");
+    return m_frame_textures[slot].image;
 }
 
 Result<void> Renderer::finish_uploads() {
@@ -313,6 +332,10 @@ std::vector<std::uint8_t> Renderer::scene_target_layouts() const {
 }
 
 Result<void> Renderer::prepare(gpu::Format output) {
+    for (std::size_t s = 0; s < m_styles.size(); ++s) {
+        INK_TRY(m_styles.find(static_cast<scene::StyleId>(s))->prepare_gpu(*this));
+    }
+    INK_TRY(m_device.flush_uploads());
     PassPrewarm ctx{m_device, m_styles, output};
     for (const auto& pass : m_passes) {
         INK_TRY(pass->prewarm(ctx));
@@ -389,12 +412,25 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameScene& frame, gp
                     frame.draws.objects.size() * sizeof(ObjectData));
     }
 
-    const gpu::SetWrite frame_set[] = {
-        gpu::SetWrite::of_buffer(0, buffers.uniforms, 0, sizeof(FrameUniforms)),
-        gpu::SetWrite::of_buffer(1, buffers.objects)};
-    PassContext ctx{
-        cmd,    m_device, *this, frame, m_targets, output, m_device.image_format(output),
-        extent, frame_set};
+    std::array<gpu::SetWrite, 2 + FRAME_TEXTURES> frame_set;
+    std::size_t writes = 0;
+    frame_set[writes++] = gpu::SetWrite::of_buffer(0, buffers.uniforms, 0, sizeof(FrameUniforms));
+    frame_set[writes++] = gpu::SetWrite::of_buffer(1, buffers.objects);
+    for (std::uint32_t i = 0; i < FRAME_TEXTURES; ++i) {
+        if (m_frame_textures[i].image.valid()) {
+            frame_set[writes++] = gpu::SetWrite::of_image(
+                FRAME_TEXTURE_BINDING + i, m_frame_textures[i].image, m_frame_textures[i].sampler);
+        }
+    }
+    PassContext ctx{cmd,
+                    m_device,
+                    *this,
+                    frame,
+                    m_targets,
+                    output,
+                    m_device.image_format(output),
+                    extent,
+                    std::span<const gpu::SetWrite>(frame_set.data(), writes)};
     std::fill(m_pass_timestamps.begin(), m_pass_timestamps.end(), UINT32_MAX);
     for (std::size_t i = 0; i < m_passes.size(); ++i) {
         if (!frame.plan.active[i]) {

@@ -49,6 +49,12 @@ using OverlayFn = std::function<void(gpu::CommandList&, gpu::Extent, gpu::Format
 class ScenePass;
 class HudPass;
 
+/// Frame textures a renderer binds for every draw of scene objects (set 0, bindings
+/// FRAME_TEXTURE_BINDING and the next).
+inline constexpr std::uint32_t FRAME_TEXTURES = 2;
+/// Set 0 binding of frame texture 0.
+inline constexpr std::uint32_t FRAME_TEXTURE_BINDING = 2;
+
 /// The renderer. One per Device.
 class Renderer {
   public:
@@ -75,6 +81,14 @@ class Renderer {
     /// A nearest-filtering, clamped sampler (for passes that read targets texel by texel).
     [[nodiscard]] gpu::SamplerId point_sampler() const { return m_point_sampler; }
 
+    /// Makes `image` frame texture `slot` (< FRAME_TEXTURES): bound at set 0, binding
+    /// FRAME_TEXTURE_BINDING + slot for every scene draw from the next frame on. A style's own
+    /// GPU resource (the hatching TAM array), set from StyleProgram::prepare_gpu. The renderer
+    /// owns the image from then on: it destroys it when it is replaced and at teardown.
+    void set_frame_texture(std::uint32_t slot, gpu::ImageId image, gpu::SamplerId sampler);
+    /// The image of frame texture `slot` (invalid when none is set: a stand-in is bound).
+    [[nodiscard]] gpu::ImageId frame_texture(std::uint32_t slot) const;
+
     /// Adds a pass to the frame, before the pass named `before` (by default the composite).
     void add_pass(std::unique_ptr<RenderPass> pass, std::string_view before = "composite");
     /// The passes in frame order; the names timing, the HUD and the capture report show.
@@ -83,8 +97,10 @@ class Renderer {
     /// that may run reads. Pipelines are prewarmed for each.
     [[nodiscard]] std::vector<std::uint8_t> scene_target_layouts() const;
 
-    /// Creates the pipelines the passes need for an output format (composite, HUD, the passes'
-    /// own), so the first frame compiles nothing. Call at load with the presenter's format.
+    /// Load time, after the scene is parsed: runs every style's prepare_gpu() (their frame
+    /// textures), finishes the uploads, and creates the pipelines the passes need for an output
+    /// format (composite, HUD, the passes' own), so the first frame compiles nothing. Call with
+    /// the presenter's format.
     Result<void> prepare(gpu::Format output);
     /// render_prepare: asks each pass whether it runs, decides the scene targets (only those a
     /// running pass reads) and resolves every draw's pipeline. The style system calls it;
@@ -135,6 +151,11 @@ class Renderer {
     ScenePass* m_scene_pass = nullptr;
     HudPass* m_hud_pass = nullptr;
     std::vector<std::uint32_t> m_pass_timestamps;
+    struct FrameTexture {
+        gpu::ImageId image;
+        gpu::SamplerId sampler;
+    };
+    std::array<FrameTexture, FRAME_TEXTURES> m_frame_textures{};
 };
 
 } // namespace ink::render

@@ -20,6 +20,8 @@
 
 namespace ink::render {
 
+class Renderer;
+
 /// Attachment formats of the scene pass.
 struct SceneTargets {
     gpu::Format color = gpu::Format::RGBA8Unorm;   ///< display-referred colour
@@ -119,6 +121,10 @@ class StyleProgram {
     /// The pipeline for a key of this style (its style_bits as key_bits() packed them).
     [[nodiscard]] virtual gpu::PipelineDesc specialize(const PipelineKey& key,
                                                        const SceneTargets& targets) const = 0;
+    /// Load time (Renderer::prepare, after the scene is parsed): creates or updates the GPU
+    /// resources the style's shaders read, handing them to the renderer as frame textures
+    /// (Renderer::set_frame_texture). The only GPU work a style does; most have none.
+    virtual Result<void> prepare_gpu(Renderer& /*renderer*/) const { return {}; }
 };
 
 /// Specialisation constant id of surface.glsl's ALPHA_MASK (alpha-tested materials).
