@@ -65,10 +65,9 @@ class StylePrograms : public ::testing::Test {
 };
 
 TEST_F(StylePrograms, BuiltinStylesAreRegisteredInOrderPlainFirst) {
-    EXPECT_EQ(m_library.names(),
-              (std::vector<std::string>{"plain", "cel-rgb", "cel-hsl", "cel-bands"}));
+    EXPECT_EQ(m_library.names(), (std::vector<std::string>{"plain", "cel-rgb", "cel-hsl",
+                                                           "cel-bands", "hatch", "combined"}));
     EXPECT_EQ(id("plain"), scene::DEFAULT_STYLE) << "plain is the default style";
-    EXPECT_FALSE(m_library.id_named("hatch"));
     EXPECT_FALSE(styles::add_builtin_styles(m_library)) << "a name registered twice is refused";
 }
 
