@@ -40,20 +40,54 @@ Result<void> spawn_mesh(app::App& app, const std::string& name) {
     return {};
 }
 
-// --style / --shades given on the command line apply to every object; other parameters stay.
+// The hatching options given, as the keys the styles' parser reads.
+nlohmann::json hatch_options(const Options& opt) {
+    nlohmann::json keys = nlohmann::json::object();
+    if (!opt.tam.empty()) {
+        keys["tam"] = opt.tam;
+    }
+    if (!opt.hatch_blend.empty()) {
+        keys["blend"] = opt.hatch_blend;
+    }
+    if (!opt.hatch_coords.empty()) {
+        keys["coords"] = opt.hatch_coords;
+    }
+    if (opt.hatch_scale_given) {
+        keys["hatch_scale"] = opt.hatch_scale;
+    }
+    return keys;
+}
+
+// --style, --shades and the hatching options given on the command line apply to every object;
+// other parameters stay. Options go through each object's style's own parser: styles that do
+// not have them leave the keys unread.
 Result<void> apply_style(app::App& app, const Options& opt, scene::StyleId style) {
     ecs::World& world = app.world();
     std::vector<ecs::Entity> renderables;
     world.view<scene::Renderable>().each(
         [&](ecs::Entity e, scene::Renderable&) { renderables.push_back(e); });
     const nlohmann::json shades = {{"shades", opt.shades}};
+    const nlohmann::json hatching = hatch_options(opt);
+    if (!hatching.empty()) {
+        // Checked by every style once, so a bad --tam folder is refused even when no object is
+        // drawn with a style that reads it.
+        ecs::World scratch;
+        const ecs::Entity e = scratch.create();
+        for (std::size_t s = 0; s < app.styles().size(); ++s) {
+            JsonReader in(hatching, "command line", "");
+            INK_TRY(app.styles().parse_onto(in, static_cast<scene::StyleId>(s), scratch, e));
+        }
+    }
     for (const ecs::Entity e : renderables) {
         const scene::Style* current = world.try_get<scene::Style>(e);
         const scene::StyleId id = opt.style_given || current == nullptr ? style : current->id;
         world.emplace_or_replace<scene::Style>(e, scene::Style{id});
         if (opt.shades_given) {
-            // Through the style's own parser: styles without n_s leave the key unread.
             JsonReader in(shades, "--shades", "");
+            INK_TRY(app.styles().parse_onto(in, id, world, e));
+        }
+        if (!hatching.empty()) {
+            JsonReader in(hatching, "command line", "");
             INK_TRY(app.styles().parse_onto(in, id, world, e));
         }
     }
@@ -77,6 +111,19 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
                        " (default: the scene's own, plain for --mesh)");
     cli.add_option("--shades", opt.shades, "n_s, shades per channel for the cel styles (default 4)")
         ->check(CLI::Range(1, 16));
+    cli.add_option("--tam", opt.tam,
+                   "Tonal Art Map of the hatching styles: hatch, crosshatch, stipple, splotch or "
+                   "a TAM folder (default: the scene's own, hatch)");
+    cli.add_option("--hatch-blend", opt.hatch_blend,
+                   "tone blend of the hatching styles (default two-tone; table1 and six-way need "
+                   "a 6-tone TAM)")
+        ->check(CLI::IsMember({"table1", "two-tone", "six-way"}));
+    cli.add_option("--hatch-coords", opt.hatch_coords,
+                   "where the TAM lies: uv (default; meshes without UVs use object), object "
+                   "(triplanar) or screen")
+        ->check(CLI::IsMember({"uv", "object", "screen"}));
+    cli.add_option("--hatch-scale", opt.hatch_scale, "TAM tiles per UV unit (default 4)")
+        ->check(CLI::Range(1e-3, 1000.0));
     cli.add_option("--outline", opt.outline, "outline method: none (hull, edges, both: not built)")
         ->check(CLI::IsMember({"none", "hull", "edges", "both"}))
         ->capture_default_str();
@@ -94,6 +141,7 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
 void finish_options(const CLI::App& cli, Options& opt) {
     opt.style_given = cli.count("--style") > 0;
     opt.shades_given = cli.count("--shades") > 0;
+    opt.hatch_scale_given = cli.count("--hatch-scale") > 0;
 }
 
 int run(const Options& opt, const std::function<void(app::App&)>& plugins) {

@@ -23,6 +23,11 @@ struct Options {
     bool style_given = false;
     int shades = 4;
     bool shades_given = false;
+    std::string tam;          ///< --tam NAME|DIR ("" when not given)
+    std::string hatch_blend;  ///< --hatch-blend table1|two-tone|six-way ("" when not given)
+    std::string hatch_coords; ///< --hatch-coords uv|object|screen ("" when not given)
+    double hatch_scale = 4.0;
+    bool hatch_scale_given = false;
     std::string outline = "none";
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
