@@ -77,6 +77,12 @@ SceneFrame CelRenderTest::render(const render::DrawList& draws, const render::Re
     if (!warm) {
         return frame;
     }
+    // Load time as the App does it: the styles' frame textures (hatching's TAMs).
+    auto prepared = m_renderer->prepare(gpu::Format::RGBA8Unorm);
+    EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
+    if (!prepared) {
+        return frame;
+    }
     auto planned = m_renderer->plan_frame(scene);
     EXPECT_TRUE(planned) << (planned ? "" : planned.error().message);
     if (!planned) {
@@ -120,12 +126,26 @@ SceneFrame CelRenderTest::render(const render::DrawList& draws, const render::Re
 void CelRenderTest::add_draw(render::DrawList& draws, const CelLook& look, MeshHandle mesh,
                              MaterialHandle material, std::uint32_t object_id, glm::vec4 base_color,
                              const glm::mat4& model, std::uint32_t flags, std::uint8_t key_flags) {
-    const auto style = m_styles.id_named(look.style);
-    ASSERT_TRUE(style) << look.style;
+    add_styled_draw(
+        draws, look.style,
+        [&look](ecs::World& world, ecs::Entity e) {
+            world.emplace<styles::CelParams>(e, look.params);
+        },
+        mesh, material, object_id, base_color, model, flags, key_flags);
+}
+
+void CelRenderTest::add_styled_draw(render::DrawList& draws, const std::string& style_name,
+                                    const std::function<void(ecs::World&, ecs::Entity)>& params,
+                                    MeshHandle mesh, MaterialHandle material,
+                                    std::uint32_t object_id, glm::vec4 base_color,
+                                    const glm::mat4& model, std::uint32_t flags,
+                                    std::uint8_t key_flags) {
+    const auto style = m_styles.id_named(style_name);
+    ASSERT_TRUE(style) << style_name;
     const render::StyleProgram& program = *m_styles.find(*style);
     ecs::World world;
     const ecs::Entity e = world.create();
-    world.emplace<styles::CelParams>(e, look.params);
+    params(world, e);
     render::ObjectData object;
     object.model = model;
     object.normal_matrix = glm::transpose(glm::inverse(model));

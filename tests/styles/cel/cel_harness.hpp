@@ -1,6 +1,7 @@
 #pragma once
-// Shared set-up of the cel GPU tests: a validated device (GpuTest), the built-in styles, a
-// Renderer, one-frame rendering with read-back of the scene targets, and image helpers.
+// Shared set-up of the style GPU tests (cel, hatch): a validated device (GpuTest), the built-in
+// styles, a Renderer, one-frame rendering with read-back of the scene targets, and image
+// helpers.
 
 #include <ink/gpu/readback.hpp>
 #include <ink/render/renderer.hpp>
@@ -10,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -54,6 +56,13 @@ class CelRenderTest : public GpuTest {
                   MaterialHandle material, std::uint32_t object_id, glm::vec4 base_color,
                   const glm::mat4& model = glm::mat4(1.0f), std::uint32_t flags = 0,
                   std::uint8_t key_flags = 0);
+    /// The same for any registered style: `params` gives the entity the style's program reads
+    /// (key bits, style data) its parameter components.
+    void add_styled_draw(render::DrawList& draws, const std::string& style,
+                         const std::function<void(ecs::World&, ecs::Entity)>& params,
+                         MeshHandle mesh, MaterialHandle material, std::uint32_t object_id,
+                         glm::vec4 base_color, const glm::mat4& model = glm::mat4(1.0f),
+                         std::uint32_t flags = 0, std::uint8_t key_flags = 0);
 
     render::StyleLibrary m_styles;
     std::unique_ptr<render::Renderer> m_renderer;
