@@ -4,7 +4,7 @@
 // texture 0): layer j of a TAM holds nodes 3j, 3j + 1, 3j + 2, 3j + 3 in R, G, B, A, so two
 // adjacent nodes always share a texel. A blend maps the lightness L of C_bright to a ladder
 // position x; node k weighs max(0, 1 - |x - k|). Grey values are display-referred brightness
-// (255 = paper). C++ reference: styles/common/tam_math.hpp.
+// (255 = paper). Needs color.glsl. C++ reference: styles/common/tam_math.hpp.
 #ifndef INK_TAM_GLSL
 #define INK_TAM_GLSL
 
@@ -14,9 +14,11 @@ const int TAM_TWO_TONE = 0;
 const int TAM_TABLE1 = 1;
 const int TAM_SIX_WAY = 2;
 
-// HSL lightness (eq. 8) of an encoded colour.
-float tam_lightness(vec3 c) {
-    return 0.5 * (max(max(c.r, c.g), c.b) + min(min(c.r, c.g), c.b));
+// The tone input of a pixel: the lightness (eq. 8, (max + min) / 2) of the light C_bright,
+// sRGB-encoded, so the blends work on display values as the cel quantizers do. For grey light
+// it is exactly the HSL lightness of the encoded colour; one pow() instead of two.
+float tam_light_lightness(vec3 c) {
+    return srgb_encode(0.5 * (max(max(c.r, c.g), c.b) + min(min(c.r, c.g), c.b)));
 }
 
 // table1's node brightnesses b0..b7 (TABLE1_BRIGHTNESS in tam_math.hpp): intervals k = 0..6

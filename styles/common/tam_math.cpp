@@ -1,5 +1,7 @@
 #include "common/tam_math.hpp"
 
+#include "common/color_math.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +9,10 @@ namespace ink::styles::tam_math {
 
 float lightness(glm::vec3 c) {
     return 0.5f * (std::max({c.r, c.g, c.b}) + std::min({c.r, c.g, c.b})); // eq. 8
+}
+
+float light_lightness(glm::vec3 light) {
+    return color::srgb_encode(glm::vec3(lightness(light))).r;
 }
 
 float ladder(HatchBlend blend, float l, int tones) {

@@ -3,8 +3,8 @@
 // can compute the tone every hatched pixel should have.
 //
 // A TAM of T tones is a ladder of T + 2 nodes: node 0 is paper white, node t + 1 tone t (light
-// to dark), node T + 1 full ink. A blend maps the pixel's lightness L (HSL lightness, eq. 8, of
-// the sRGB-encoded lit colour C_bright) to a position x on the ladder; node k then weighs
+// to dark), node T + 1 full ink. A blend maps the pixel's lightness L (light_lightness: the
+// lightness of the light C_bright, sRGB-encoded) to a position x on the ladder; node k then weighs
 // max(0, 1 - |x - k|), so at most two adjacent nodes mix and the weights always sum to 1.
 
 #include <ink/styles/hatch_params.hpp>
@@ -33,6 +33,9 @@ inline constexpr std::array<float, FIXED_TONES + 2> TABLE1_BRIGHTNESS{1.0f,
 
 /// HSL lightness (eq. 8) of an encoded colour: (max + min) / 2.
 float lightness(glm::vec3 encoded);
+/// The tone input of a pixel lit by `light` (C_bright, linear): srgb_encode of its lightness
+/// (max + min) / 2. For grey light it equals lightness(srgb_encode(light)).
+float light_lightness(glm::vec3 light);
 
 /// The ladder position of lightness `l` for a TAM of `tones` tones:
 /// two-tone x = (1 - L)(T + 1) in [0, T + 1]; six-way x = 6 (1 - L) in [0, 6] (paper white to

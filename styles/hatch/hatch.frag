@@ -75,10 +75,7 @@ void main() {
     float lightness = 1.0; // unlit materials are fully lit: paper white
     if (!unlit) {
         light = surface_light(n);
-        // eq. 8 on the encoded C_bright; srgb_encode is monotone, so encoding max and min
-        // alone gives the same lightness with two pow() instead of three.
-        vec3 c = light.diffuse + light.specular;
-        lightness = 0.5 * (srgb_encode(max(max(c.r, c.g), c.b)) + srgb_encode(min(min(c.r, c.g), c.b)));
+        lightness = tam_light_lightness(light.diffuse + light.specular);
     }
     vec4 h = objects[v_object].style[0];
     float tam = hatch_tone(tam_ladder(BLEND, lightness, h.z), h);

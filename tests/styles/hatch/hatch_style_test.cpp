@@ -1,6 +1,7 @@
 // Unit tests of hatching without a GPU: the tone-selection reference (tam_math), the TAM set
 // (loading, validation, packing into array layers and mips), the parser of the hatching keys,
 // key bits, style data and pipeline descriptions of hatch and combined.
+#include "common/color_math.hpp"
 #include "common/tam_math.hpp"
 #include "hatch/hatch_style.hpp"
 
@@ -74,6 +75,13 @@ TEST(ToneSelection, BlendBrightnessInterpolatesNodeTones) {
     EXPECT_FLOAT_EQ(tam_math::blend_brightness(1.5f, nodes), 0.8f);
     EXPECT_FLOAT_EQ(tam_math::blend_brightness(3.0f, nodes), 0.5f);
     EXPECT_FLOAT_EQ(tam_math::lightness({0.2f, 0.8f, 0.5f}), 0.5f) << "eq. 8";
+    // The tone input: the light's lightness, encoded; for grey light that of the encoded light.
+    for (float v : {0.0f, 0.002f, 0.1f, 0.5f, 0.9f, 1.0f}) {
+        EXPECT_FLOAT_EQ(tam_math::light_lightness(glm::vec3(v)),
+                        tam_math::lightness(color::srgb_encode(glm::vec3(v))));
+    }
+    EXPECT_FLOAT_EQ(tam_math::light_lightness({0.1f, 0.9f, 0.3f}),
+                    color::srgb_encode(glm::vec3(0.5f)).r);
 }
 
 TEST(TamSetTest, HoldsTheDefaultTamFirstAndBuiltinsByName) {
