@@ -259,11 +259,13 @@ Result<void> TamSet::upload(render::Renderer& renderer) {
             }
         }
     }
-    // Trilinear, repeating: the TAM tiles and its nested mips keep strokes about one texel per
-    // pixel as the surface recedes.
+    // Bilinear within the nearest mip, repeating: the TAM tiles and its nested mips keep strokes
+    // about one texel per pixel as the surface recedes. Nested levels hold the same tone, so the
+    // mip switch barely shows; blending two mips (trilinear) cost 0.1 x plain more on lavapipe
+    // (docs/perf.md).
     auto sampler =
         device.create_sampler({gpu::SamplerDesc::Filter::Linear, gpu::SamplerDesc::Filter::Linear,
-                               gpu::SamplerDesc::Filter::Linear, gpu::SamplerDesc::Wrap::Repeat,
+                               gpu::SamplerDesc::Filter::Nearest, gpu::SamplerDesc::Wrap::Repeat,
                                gpu::SamplerDesc::Wrap::Repeat, 1.0f});
     if (!sampler) {
         device.destroy(*image);

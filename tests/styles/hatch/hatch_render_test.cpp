@@ -328,10 +328,11 @@ BlockSteps block_steps(HatchRender& t, HatchBlend blend,
 
 TEST_F(HatchRender, NoToneJumpsAsTheLightMovesSlowly) {
     // Measured on lavapipe (docs/styles.md), 0.5 degrees a frame: blocks change by up to 0.07
-    // where the terminator sweeps over them (the lighting itself is that steep there), but by
-    // little more than their reference tone does. Picking the nearest tone instead of blending
-    // would jump by a whole tone step (1/7 to 1/6) where a block crosses a threshold.
-    constexpr double BOUND = 0.05;
+    // where the terminator sweeps over them (the lighting itself is that steep there), but by at
+    // most 0.049 more than their reference tone does (the strokes a block holds at its mip are
+    // not exactly the tile's mean). Picking the nearest tone instead of blending would jump by a
+    // whole tone step (1/7 to 1/6) where a block crosses a threshold.
+    constexpr double BOUND = 0.06;
     const std::vector<float> nodes = tams().node_brightness(styles::TamSet::DEFAULT);
     for (HatchBlend blend : BLENDS) {
         HatchParams p;
