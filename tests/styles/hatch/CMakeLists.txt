@@ -20,4 +20,4 @@ ink_add_test(hatch_tool_tests
          nlohmann_json::nlohmann_json
     LABELS gpu
     TIMEOUT 900)
-add_dependencies(hatch_tool_tests ink_style_shaders)
+add_dependencies(hatch_tool_tests ink_style_shaders inkwell-capture)

@@ -232,4 +232,28 @@ TEST(HatchTools, TheCaptureMeasuresAndReportsHatchAndCombined) {
     fs::remove_all(dir);
 }
 
+TEST(HatchTools, CaptureStylesAllIncludesHatchAndCombined) {
+    // The binary as users run it: "--styles all" is every registered style, hatching included.
+    const fs::path dir = test::unique_temp("hatch-capture-all");
+    const test::ToolResult r =
+        test::run_tool(test::tool_path("inkwell-capture"),
+                       "--styles all --frames 1 --warmup 0 --rounds 1 --width 64 --height 36 "
+                       "--validate --out " +
+                           dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream in(dir / "report.json");
+    const json report = json::parse(in);
+    std::vector<std::string> names;
+    for (const json& s : report["styles"]) {
+        names.push_back(s.value("name", ""));
+    }
+    const std::vector<std::string> expected = {"plain",     "cel-rgb", "cel-hsl",
+                                               "cel-bands", "hatch",   "combined"};
+    EXPECT_EQ(names, expected) << report["styles"].dump();
+    for (const char* name : {"hatch", "combined"}) {
+        EXPECT_TRUE(fs::exists(dir / capture::screenshot_name(name))) << name;
+    }
+    fs::remove_all(dir);
+}
+
 } // namespace
