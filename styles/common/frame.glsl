@@ -36,10 +36,14 @@ struct ObjectData {
     vec4 emissive;      // rgb linear emissive; w = 1 for unlit materials
     vec4 uv_transform;  // xy offset, zw scale
     uvec4 ids;          // x object id, y flags (bit0 has texture, bit1 has uv), z alpha cutoff
-                        // (float bits), w unused
-    vec4 outline;       // rgb colour, w width
+                        // (float bits), w outline flags (INK_OUTLINE_*)
+    vec4 outline;       // rgb display-referred colour, w width (pixels or world units)
     vec4 style[INK_STYLE_DATA_VEC4S]; // the style's own data (see the style's shader)
 };
+
+#define INK_OUTLINE_HULL 1u
+#define INK_OUTLINE_EDGES 2u
+#define INK_OUTLINE_WORLD 4u
 
 layout(set = 0, binding = 1, std430) readonly buffer Objects {
     ObjectData objects[];

@@ -62,8 +62,12 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
     o.normal_matrix = glm::inverseTranspose(world);
     o.base_color = material.data.base_color;
     o.emissive = glm::vec4(material.data.emissive, material.data.unlit ? 1.0f : 0.0f);
-    if (outline != nullptr && outline->enabled) {
+    std::uint32_t outline_flags = 0;
+    if (outline != nullptr && outline->enabled && outline->width > 0.0f) {
         o.outline = glm::vec4(outline->color, outline->width);
+        outline_flags |= outline->method == scene::OutlineMethod::Edges ? 0u : OUTLINE_HULL;
+        outline_flags |= outline->method == scene::OutlineMethod::Hull ? 0u : OUTLINE_EDGES;
+        outline_flags |= outline->unit == scene::OutlineUnit::World ? OUTLINE_WORLD : 0u;
     }
     const scene::MaterialData& m = material.data;
     o.uv_transform = {m.uv_offset.x, m.uv_offset.y, m.uv_scale.x, m.uv_scale.y};
@@ -76,7 +80,7 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
     }
     std::uint32_t cutoff = 0;
     std::memcpy(&cutoff, &m.alpha_cutoff, sizeof(cutoff));
-    o.ids = {id, flags, cutoff, 0u};
+    o.ids = {id, flags, cutoff, outline_flags};
     return o;
 }
 

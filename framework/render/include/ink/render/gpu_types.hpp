@@ -44,8 +44,10 @@ struct ObjectData {
     glm::vec4 base_color{1.0f};
     glm::vec4 emissive{0.0f}; ///< w = 1 for unlit
     glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
-    glm::uvec4 ids{0u};      ///< object id, flags (bit0 texture, bit1 uv), alpha cutoff bits
-    glm::vec4 outline{0.0f}; ///< rgb colour, w width
+    /// x entity index + 1 (the id target holds this object's index + 1), y flags (OBJECT_*),
+    /// z alpha cutoff bits, w outline flags (OUTLINE_*)
+    glm::uvec4 ids{0u};
+    glm::vec4 outline{0.0f}; ///< rgb display-referred colour, w width (pixels or world units)
     StyleData style{};       ///< the style's own data
 };
 static_assert(sizeof(ObjectData) == 2 * 64 + (5 + STYLE_DATA_VEC4S) * 16);
@@ -53,5 +55,10 @@ static_assert(sizeof(ObjectData) == 2 * 64 + (5 + STYLE_DATA_VEC4S) * 16);
 /// ObjectData::ids.y bits.
 inline constexpr std::uint32_t OBJECT_HAS_TEXTURE = 1u << 0;
 inline constexpr std::uint32_t OBJECT_HAS_UV = 1u << 1;
+
+/// ObjectData::ids.w bits: which outlines an object asks for (scene::Outline).
+inline constexpr std::uint32_t OUTLINE_HULL = 1u << 0;  ///< inverted hull
+inline constexpr std::uint32_t OUTLINE_EDGES = 1u << 1; ///< image-space edges
+inline constexpr std::uint32_t OUTLINE_WORLD = 1u << 2; ///< width in world units, else pixels
 
 } // namespace ink::render

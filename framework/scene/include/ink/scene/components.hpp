@@ -66,8 +66,8 @@ struct Outline {
     bool enabled = true;
     OutlineMethod method = OutlineMethod::Hull;
     OutlineUnit unit = OutlineUnit::Pixels;
-    float width = 2.0f;
-    glm::vec3 color{0.0f};
+    float width = 2.0f;    ///< line width: pixels on screen, or world units (`unit`)
+    glm::vec3 color{0.0f}; ///< display-referred (sRGB-encoded) colour, as it shows on screen
 };
 
 /// Projection type of a Camera.
