@@ -11,7 +11,7 @@ layout(location = 4) flat in uint v_object;
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
-layout(location = 2) out uint o_id;      // object id (0 = background)
+layout(location = 2) out uint o_id;      // ObjectData index + 1 (0 = background)
 
 // Specialisation constant 10: alpha-tested material (glTF alphaMode MASK): fragments whose
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
@@ -43,7 +43,7 @@ void write_gbuffer(vec3 n) {
         o_normal = vec4(normalize(mat3(frame.view) * n), -view_pos.z);
     }
     if (WRITE_ID) {
-        o_id = objects[v_object].ids.x;
+        o_id = v_object + 1u; // the frame's object (ObjectData index) + 1; 0 = background
     }
 }
 

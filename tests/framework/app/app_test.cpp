@@ -62,6 +62,14 @@ class AppTest : public ::testing::Test {
         return e;
     }
 
+    /// The entity index + 1 drawn at an id-target value (0 stays 0): the id target holds the
+    /// frame's ObjectData index + 1, and that object's ids.x names the entity.
+    std::uint32_t entity_id(std::uint32_t id) {
+        const auto& objects = m_app->world().resource<render::FrameScene>().draws.objects;
+        EXPECT_LE(id, objects.size());
+        return id == 0 || id > objects.size() ? 0u : objects[id - 1].ids.x;
+    }
+
     gpu::HostImage read(gpu::ImageId image) {
         auto host = gpu::read_image(m_app->device(), image);
         EXPECT_TRUE(host);
@@ -82,7 +90,7 @@ TEST_F(AppTest, RendersEntitiesAndWritesTheirIds) {
     for (std::size_t i = 0; i < ids.bytes.size(); i += 4) {
         std::uint32_t v;
         std::memcpy(&v, &ids.bytes[i], 4);
-        seen.insert(v);
+        seen.insert(entity_id(v));
     }
     EXPECT_EQ(seen, (std::set<std::uint32_t>{0u, a.index() + 1, b.index() + 1}));
     EXPECT_EQ(m_app->renderer().scene_stats().draws, 2u);
@@ -112,7 +120,7 @@ TEST_F(AppTest, MovingAnEntityMovesItsPixelsNextFrame) {
             for (std::uint32_t px = 0; px < ids.width; ++px) {
                 std::uint32_t v;
                 std::memcpy(&v, &ids.bytes[(y * ids.width + px) * 4], 4);
-                if (v == e.index() + 1) {
+                if (entity_id(v) == e.index() + 1) {
                     x += px;
                     n += 1;
                 }
@@ -162,7 +170,7 @@ TEST_F(AppTest, FourStylesBindFourPipelinesAndAStyleChangeTouchesOnlyItsObject) 
         std::uint32_t id;
         std::memcpy(&id, &ids.bytes[px * 4], 4);
         if (differs) {
-            (id == target_id ? changed_inside : changed_outside) += 1;
+            (entity_id(id) == target_id ? changed_inside : changed_outside) += 1;
         }
     }
     EXPECT_GT(changed_inside, 100u) << "the restyled sphere looks different";

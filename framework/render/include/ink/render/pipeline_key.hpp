@@ -30,7 +30,7 @@ enum PipelineFlags : std::uint8_t {
 /// The frame's pass list decides them (a target no pass reads is not written).
 enum TargetBits : std::uint8_t {
     TARGET_NORMAL = 1u << 0, ///< view-space normal + view depth (RGBA16F)
-    TARGET_ID = 1u << 1,     ///< object id (R32_UINT)
+    TARGET_ID = 1u << 1,     ///< ObjectData index + 1, 0 = background (R32_UINT)
 };
 
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.

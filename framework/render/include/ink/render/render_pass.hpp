@@ -28,7 +28,7 @@ class StyleLibrary;
 enum class Target : std::uint8_t {
     Color,  ///< display-referred scene colour (RGBA8)
     Normal, ///< view-space normal + view depth (RGBA16F)
-    Id,     ///< object id (R32_UINT)
+    Id,     ///< the frame's object: ObjectData index + 1, 0 = background (R32_UINT)
     Depth,  ///< D32
     Output, ///< the swapchain or offscreen image
 };

@@ -24,7 +24,7 @@ namespace ink::render {
 struct SceneTargets {
     gpu::Format color = gpu::Format::RGBA8Unorm;   ///< display-referred colour
     gpu::Format normal = gpu::Format::RGBA16Float; ///< view-space normal + view depth
-    gpu::Format id = gpu::Format::R32Uint;         ///< object id
+    gpu::Format id = gpu::Format::R32Uint;         ///< ObjectData index + 1
     gpu::Format depth = gpu::Format::D32Float;
 };
 
