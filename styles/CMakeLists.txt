@@ -20,7 +20,8 @@ add_library(ink_styles
 add_library(ink::styles ALIAS ink_styles)
 target_include_directories(ink_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ink_styles PUBLIC ink::render ink::style_data)
+add_subdirectory(outline)
+target_link_libraries(ink_styles PUBLIC ink::render ink::style_data ink::outline)
 ink_target_warnings(ink_styles)
 ink_add_shaders(ink_style_shaders SOURCES
     plain/mesh.vert

@@ -1,10 +1,12 @@
 #pragma once
 // Inkwell's built-in styles as a plugin: `app.add_plugin(ink::styles::BuiltinStyles{})` adds
-// plain (the default style: registered first), cel-rgb, cel-hsl and cel-bands. A new built-in
-// style adds its registration line to add_builtin_styles().
+// plain (the default style: registered first), cel-rgb, cel-hsl and cel-bands, and the outline
+// passes (OutlinePlugin). A new built-in style adds its registration line to
+// add_builtin_styles().
 
 #include <ink/core/check.hpp>
 #include <ink/render/style_library.hpp>
+#include <ink/styles/outline.hpp>
 
 namespace ink::styles {
 
@@ -17,6 +19,7 @@ struct BuiltinStyles {
     void build(App& app) {
         const Result<void> added = add_builtin_styles(app.styles());
         INK_CHECK(added.ok(), "built-in styles registered twice");
+        app.add_plugin(OutlinePlugin{});
     }
 };
 

@@ -1,0 +1,127 @@
+#include "outline/edge_pass.hpp"
+
+#include <ink/render/renderer.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ink::styles {
+namespace {
+
+using render::Target;
+using render::target_bit;
+
+// edges.frag's push constants.
+struct EdgeConstants {
+    float depth_threshold;
+    float cos_crease;
+    float colour_threshold;
+    std::int32_t radius;
+    float max_width;
+};
+
+// Taps at distance d give a pixel coverage h + 1 - d for a line of half-width h (edges.frag),
+// so they matter out to d < h + 1.
+int tap_radius(float width) {
+    const float half = 0.5f * std::min(width, MAX_EDGE_WIDTH);
+    return std::max(1, static_cast<int>(std::ceil(half + 1.0f)) - 1);
+}
+
+} // namespace
+
+render::TargetSet EdgePass::reads() const {
+    return target_bit(Target::Color) | target_bit(Target::Normal) | target_bit(Target::Id);
+}
+
+render::TargetSet EdgePass::writes() const {
+    return target_bit(Target::Output);
+}
+
+bool EdgePass::prepare(const ecs::World* world, render::FrameScene& frame) {
+    const EdgeSettings* settings = world != nullptr ? world->try_resource<EdgeSettings>() : nullptr;
+    m_settings = settings != nullptr ? *settings : EdgeSettings{};
+    bool any = false;
+    m_radius = 1;
+    for (const render::ObjectData& o : frame.draws.objects) {
+        if ((o.ids.w & render::OUTLINE_EDGES) == 0) {
+            continue;
+        }
+        any = true;
+        // A width in world units is known in pixels only per pixel: take the widest.
+        const float width = (o.ids.w & render::OUTLINE_WORLD) != 0 ? MAX_EDGE_WIDTH : o.outline.w;
+        m_radius = std::max(m_radius, tap_radius(width));
+    }
+    return any;
+}
+
+Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format output,
+                                           EdgeMethod method) {
+    const std::uint32_t key =
+        static_cast<std::uint32_t>(output) << 8 | static_cast<std::uint32_t>(method);
+    for (const auto& [k, id] : m_pipelines) {
+        if (k == key) {
+            return id;
+        }
+    }
+    gpu::PipelineDesc d;
+    d.name = "outline edges";
+    d.vertex_shader = "fullscreen.vert.spv";
+    d.fragment_shader = "edges.frag.spv";
+    d.vertex_layout = gpu::VertexLayout::None;
+    d.cull = gpu::CullMode::None;
+    d.depth_test = false;
+    d.depth_write = false;
+    d.color_formats[0] = output;
+    d.blend[0] = gpu::BlendMode::Alpha;
+    d.spec_constants = {{0, gpu::is_srgb(output) ? 1u : 0u},
+                        {1, static_cast<std::uint32_t>(method)}};
+    auto id = device.create_pipeline(d);
+    if (!id) {
+        return id.error();
+    }
+    m_pipelines.emplace_back(key, *id);
+    return *id;
+}
+
+Result<void> EdgePass::prewarm(render::PassPrewarm& ctx) {
+    for (const EdgeMethod method : {EdgeMethod::DepthNormal, EdgeMethod::Colour}) {
+        if (auto id = pipeline(ctx.device, ctx.output_format, method); !id) {
+            return id.error();
+        }
+    }
+    return {};
+}
+
+Result<void> EdgePass::record(render::PassContext& ctx) {
+    // Prewarmed for the presenter's format; another output (a hand-built frame) compiles here,
+    // once, as the composite does.
+    auto edges = pipeline(ctx.device, ctx.output_format, m_settings.method);
+    if (!edges) {
+        return edges.error();
+    }
+    const gpu::ImageId reads[] = {ctx.targets.color, ctx.targets.normal, ctx.targets.id};
+    gpu::PassDesc pass;
+    pass.name = "edges";
+    pass.colors[0] = {ctx.output, gpu::LoadOp::Load};
+    pass.color_count = 1;
+    pass.reads = reads;
+    gpu::CommandList& cmd = ctx.cmd;
+    cmd.begin_pass(pass);
+    cmd.bind_pipeline(*edges);
+    ctx.bind_frame_set();
+    const gpu::SamplerId point = ctx.renderer.point_sampler();
+    const gpu::SetWrite writes[] = {gpu::SetWrite::of_image(0, ctx.targets.color, point),
+                                    gpu::SetWrite::of_image(1, ctx.targets.normal, point),
+                                    gpu::SetWrite::of_image(2, ctx.targets.id, point)};
+    cmd.bind_transient_set(gpu::SET_PASS, writes);
+    const EdgeConstants constants{
+        m_settings.depth_threshold,
+        std::cos(glm::radians(std::clamp(m_settings.crease_degrees, 0.0f, 180.0f))),
+        m_settings.colour_threshold, m_radius, MAX_EDGE_WIDTH};
+    cmd.push_constants(&constants, sizeof(constants));
+    cmd.draw(3);
+    cmd.end_pass();
+    return {};
+}
+
+} // namespace ink::styles

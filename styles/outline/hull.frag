@@ -1,0 +1,28 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Outline hull fragment shader: the object's outline colour (display-referred), and the normal
+// and id targets like any object. Inputs: hull.vert's view normal, view depth and object index.
+// Specialisation constants 11 WRITE_NORMAL and 12 WRITE_ID (surface.glsl's): the frame has
+// those targets.
+#include "frame.glsl"
+
+layout(location = 0) in vec3 v_view_normal;
+layout(location = 1) in float v_view_depth;
+layout(location = 2) flat in uint v_object;
+
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_normal;
+layout(location = 2) out uint o_id;
+
+layout(constant_id = 11) const bool WRITE_NORMAL = false;
+layout(constant_id = 12) const bool WRITE_ID = false;
+
+void main() {
+    o_color = vec4(objects[v_object].outline.rgb, 1.0);
+    if (WRITE_NORMAL) {
+        o_normal = vec4(normalize(v_view_normal), v_view_depth);
+    }
+    if (WRITE_ID) {
+        o_id = v_object + 1u;
+    }
+}
