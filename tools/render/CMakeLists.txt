@@ -3,7 +3,7 @@
 add_library(ink_render_tool STATIC render_tool.cpp)
 add_library(ink::render_tool ALIAS ink_render_tool)
 target_include_directories(ink_render_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ink_render_tool PUBLIC ink::app ink::tools_common
+target_link_libraries(ink_render_tool PUBLIC ink::app ink::outline ink::tools_common
                                       PRIVATE nlohmann_json::nlohmann_json)
 ink_target_warnings(ink_render_tool)
 

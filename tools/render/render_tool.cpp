@@ -1,15 +1,20 @@
 #include "render_tool.hpp"
 
 #include <ink/app/level.hpp>
+#include <ink/render/camera.hpp>
 #include <ink/render/procedural.hpp>
 #include <ink/render/style_system.hpp>
+#include <ink/styles/outline.hpp>
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace ink::render_tool {
 namespace {
@@ -60,7 +65,114 @@ Result<void> apply_style(app::App& app, const Options& opt, scene::StyleId style
     return {};
 }
 
+// --outline gives every object that outline (none removes them); --outline-width and
+// --outline-color alone change the outlines the objects already have. --edges sets the pass.
+Result<void> apply_outlines(app::App& app, const Options& opt) {
+    auto color = styles::parse_hex_color(opt.outline_color);
+    if (!color) {
+        return error(ErrorKind::InvalidInput,
+                     "--outline-color " + opt.outline_color + ": " + color.error().message);
+    }
+    ecs::World& world = app.world();
+    if (opt.outline_given) {
+        std::optional<scene::OutlineMethod> method;
+        if (!styles::parse_outline_method(opt.outline, method)) {
+            return error(ErrorKind::InvalidInput, "--outline " + opt.outline + ": unknown");
+        }
+        std::optional<scene::Outline> outline;
+        if (method) {
+            outline = scene::Outline{};
+            outline->method = *method;
+            outline->width = opt.outline_width;
+            outline->color = *color;
+        }
+        styles::set_outlines(world, outline);
+    } else if (opt.outline_width_given || opt.outline_color_given) {
+        world.view<scene::Outline>().each([&](scene::Outline& o) {
+            o.width = opt.outline_width_given ? opt.outline_width : o.width;
+            o.color = opt.outline_color_given ? *color : o.color;
+        });
+    }
+    styles::EdgeSettings edges;
+    if (!styles::parse_edge_method(opt.edges, edges.method)) {
+        return error(ErrorKind::InvalidInput, "--edges " + opt.edges + ": unknown");
+    }
+    world.set_resource<styles::EdgeSettings>(edges);
+    // An outline no pass draws would be a flag that does nothing.
+    bool hull = false;
+    bool lines = false;
+    world.view<const scene::Outline>().each([&](const scene::Outline& o) {
+        hull = hull || (o.enabled && o.method != scene::OutlineMethod::Edges);
+        lines = lines || (o.enabled && o.method != scene::OutlineMethod::Hull);
+    });
+    const std::vector<std::string> passes = app.renderer().pass_names();
+    const auto has = [&](const char* name) {
+        return std::find(passes.begin(), passes.end(), name) != passes.end();
+    };
+    if ((hull && !has("hull")) || (lines && !has("edges"))) {
+        return error(ErrorKind::Internal,
+                     "outlines need the outline passes (add styles::OutlinePlugin to the App)");
+    }
+    return {};
+}
+
 } // namespace
+
+ecs::Entity place_orbit_camera(app::App& app, const OrbitCamera& orbit) {
+    ecs::World& world = app.world();
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(-std::numeric_limits<float>::max());
+    world.view<const scene::WorldTransform, const scene::Renderable>().each(
+        [&](const scene::WorldTransform& wt, const scene::Renderable& r) {
+            if (!r.mesh.valid()) {
+                return;
+            }
+            const render::MeshInfo& mesh = app.renderer().mesh(r.mesh);
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 corner((c & 1) != 0 ? mesh.bounds_max.x : mesh.bounds_min.x,
+                                       (c & 2) != 0 ? mesh.bounds_max.y : mesh.bounds_min.y,
+                                       (c & 4) != 0 ? mesh.bounds_max.z : mesh.bounds_min.z);
+                const glm::vec3 p(wt.matrix * glm::vec4(corner, 1.0f));
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+        });
+    if (lo.x > hi.x) {
+        lo = glm::vec3(-1.0f);
+        hi = glm::vec3(1.0f);
+    }
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
+    const gpu::Extent extent = app.presenter().extent();
+    const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
+    scene::Camera camera;
+    if (orbit.fov) {
+        camera.yfov = glm::radians(*orbit.fov);
+    }
+    // The defaults are the view of a scene without a camera (render::frame_bounds).
+    const float half =
+        std::min(camera.yfov * 0.5f, std::atan(std::tan(camera.yfov * 0.5f) * aspect));
+    const float distance = orbit.distance.value_or(radius / std::sin(half) * 1.05f);
+    const glm::vec3 from = glm::normalize(glm::vec3(0.5f, 0.45f, 1.0f));
+    const float azimuth = orbit.azimuth ? glm::radians(*orbit.azimuth) : std::atan2(from.x, from.z);
+    const float elevation = orbit.elevation ? glm::radians(*orbit.elevation) : std::asin(from.y);
+    const glm::vec3 eye =
+        centre + distance * glm::vec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                                      std::cos(elevation) * std::cos(azimuth));
+    camera.znear = std::max(distance - radius * 1.5f, distance * 0.01f);
+    camera.zfar = distance + radius * 1.5f;
+    world.view<scene::Camera>().each([](scene::Camera& c) { c.active = false; });
+    const glm::mat4 m = render::look_at_world(eye, centre);
+    scene::Transform t;
+    t.translation = eye;
+    t.rotation = glm::quat_cast(glm::mat3(m));
+    const ecs::Entity e = world.create();
+    world.emplace<scene::Name>(e, scene::Name{"orbit camera"});
+    world.emplace<scene::Transform>(e, t);
+    world.emplace<scene::WorldTransform>(e, scene::WorldTransform{m});
+    world.emplace<scene::Camera>(e, camera);
+    return e;
+}
 
 void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
     auto* source = cli.add_option_group("source");
@@ -77,9 +189,32 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
                        " (default: the scene's own, plain for --mesh)");
     cli.add_option("--shades", opt.shades, "n_s, shades per channel for the cel styles (default 4)")
         ->check(CLI::Range(1, 16));
-    cli.add_option("--outline", opt.outline, "outline method: none (hull, edges, both: not built)")
-        ->check(CLI::IsMember({"none", "hull", "edges", "both"}))
+    cli.add_option("--outline", opt.outline,
+                   "outline for every object: hull, edges, both, or none to remove the scene's "
+                   "(default: the scene's own)")
+        ->check(CLI::IsMember({"none", "hull", "edges", "both"}));
+    cli.add_option("--outline-width", opt.outline_width,
+                   "outline width in pixels, for every object's outline (default 2)")
+        ->check(CLI::Range(0.01f, 1000.0f));
+    cli.add_option("--outline-color", opt.outline_color,
+                   "outline colour RRGGBB as it shows on screen, for every object's outline "
+                   "(default 000000)");
+    cli.add_option("--edges", opt.edges,
+                   "how edges are found: depth-normal (depth and normal targets) or colour "
+                   "(Sobel on the colour image)")
+        ->check(CLI::IsMember({"depth-normal", "colour"}))
         ->capture_default_str();
+    cli.add_option("--distance", opt.distance,
+                   "camera distance from the scene bounds' centre (default: the bounds fit)")
+        ->check(CLI::PositiveNumber);
+    cli.add_option("--fov", opt.fov, "vertical field of view in degrees (default 45.8)")
+        ->check(CLI::Range(1.0f, 179.0f));
+    cli.add_option("--azimuth", opt.azimuth,
+                   "camera angle about the vertical axis in degrees; 0 looks from +Z, 90 from +X "
+                   "(default 26.6)");
+    cli.add_option("--elevation", opt.elevation,
+                   "camera angle above the horizon in degrees (default 21.9)")
+        ->check(CLI::Range(-89.0f, 89.0f));
     tools::add_size_options(cli, opt.width, opt.height, "image");
     cli.add_flag("--hud", opt.hud, "draw the statistics overlay (FPS, frame and GPU pass times)");
     cli.add_option("--out", opt.out, "output image (.png)")->capture_default_str();
@@ -94,12 +229,22 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
 void finish_options(const CLI::App& cli, Options& opt) {
     opt.style_given = cli.count("--style") > 0;
     opt.shades_given = cli.count("--shades") > 0;
+    opt.outline_given = cli.count("--outline") > 0;
+    opt.outline_width_given = cli.count("--outline-width") > 0;
+    opt.outline_color_given = cli.count("--outline-color") > 0;
+    const auto given = [&](const char* flag, float value) {
+        return cli.count(flag) > 0 ? std::optional<float>(value) : std::nullopt;
+    };
+    opt.camera.distance = given("--distance", opt.distance);
+    opt.camera.fov = given("--fov", opt.fov);
+    opt.camera.azimuth = given("--azimuth", opt.azimuth);
+    opt.camera.elevation = given("--elevation", opt.elevation);
 }
 
 int run(const Options& opt, const std::function<void(app::App&)>& plugins) {
-    if (opt.outline != "none") {
-        return tools::fail(TOOL, "--outline " + opt.outline +
-                                     ": outlines are not built yet (only 'none')");
+    if (auto color = styles::parse_hex_color(opt.outline_color); !color) {
+        return tools::fail(TOOL,
+                           "--outline-color " + opt.outline_color + ": " + color.error().message);
     }
     if (auto w = tools::check_writable(opt.out); !w) {
         return tools::fail(TOOL, w.error().message);
@@ -134,6 +279,9 @@ int run(const Options& opt, const std::function<void(app::App&)>& plugins) {
     if (auto applied = apply_style(app, opt, *style); !applied) {
         return tools::fail(TOOL, applied.error().message, applied.error().exit_code());
     }
+    if (auto outlined = apply_outlines(app, opt); !outlined) {
+        return tools::fail(TOOL, outlined.error().message, outlined.error().exit_code());
+    }
     if (app.hud() != nullptr) {
         std::vector<std::string> names;
         app.world().view<const scene::Style>().each([&](const scene::Style& s) {
@@ -146,6 +294,9 @@ int run(const Options& opt, const std::function<void(app::App&)>& plugins) {
     }
     if (auto prepared = app.prepare(); !prepared) {
         return tools::fail(TOOL, prepared.error().message, prepared.error().exit_code());
+    }
+    if (opt.camera.given()) {
+        place_orbit_camera(app, opt.camera);
     }
     // With the HUD, a few frames first so its GPU rows have figures (they arrive 2 frames late).
     const int frames = opt.hud ? 4 : 1;

@@ -8,12 +8,28 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace ink::render_tool {
 
 /// The tool's name in messages.
 inline constexpr const char* TOOL = "inkwell-render";
+
+/// --distance, --fov, --azimuth, --elevation: an orbit camera around the scene's bounds; what is
+/// not given takes the default view's value (the one a scene without a camera gets).
+struct OrbitCamera {
+    std::optional<float> distance;  ///< from the bounds' centre; default: the bounds fit the view
+    std::optional<float> fov;       ///< vertical field of view, degrees (default 45.8, 0.8 rad)
+    std::optional<float> azimuth;   ///< degrees about +Y; 0 looks from +Z, 90 from +X (26.6)
+    std::optional<float> elevation; ///< degrees above the horizon (21.9)
+    /// Whether any of them was given.
+    [[nodiscard]] bool given() const { return distance || fov || azimuth || elevation; }
+};
+
+/// Places an active orbit camera (and switches the other cameras off); returns its entity. The
+/// world's transforms must be current (after App::prepare).
+ecs::Entity place_orbit_camera(app::App& app, const OrbitCamera& camera);
 
 /// The command line.
 struct Options {
@@ -24,6 +40,17 @@ struct Options {
     int shades = 4;
     bool shades_given = false;
     std::string outline = "none";
+    bool outline_given = false;
+    float outline_width = 2.0f;
+    bool outline_width_given = false;
+    std::string outline_color = "000000";
+    bool outline_color_given = false;
+    std::string edges = "depth-normal";
+    OrbitCamera camera; ///< filled by finish_options from the four values below
+    float distance = 0.0f;
+    float fov = 0.0f;
+    float azimuth = 0.0f;
+    float elevation = 0.0f;
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     bool hud = false;
