@@ -110,11 +110,124 @@ TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
     fs::remove_all(dir);
 }
 
+// Pixels in the outline colour and pixels of the object (neither paper white nor outline).
+struct Coverage {
+    std::size_t outline = 0;
+    std::size_t object = 0;
+    // Width of the outline band around a disc-shaped object, from the two areas.
+    [[nodiscard]] double band() const {
+        const double pi = 3.14159265358979;
+        return std::sqrt(static_cast<double>(outline + object) / pi) -
+               std::sqrt(static_cast<double>(object) / pi);
+    }
+};
+
+Coverage coverage(const Image& img, int r, int g, int b) {
+    Coverage c;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            if (std::abs(p[0] - r) <= 3 && std::abs(p[1] - g) <= 3 && std::abs(p[2] - b) <= 3) {
+                ++c.outline;
+            } else if (p[0] < 250 || p[1] < 250 || p[2] < 250) {
+                ++c.object;
+            }
+        }
+    }
+    return c;
+}
+
+// Renders with `args` into a fresh PNG and reads it back.
+Image render(const std::string& args) {
+    const fs::path out = unique_temp("outline.png");
+    std::string log;
+    EXPECT_EQ(run(args + " --validate --out " + out.string(), &log), 0) << log;
+    Image img = load_rgba(out);
+    fs::remove(out);
+    return img;
+}
+
+TEST(RenderTool, OutlineFlagsGiveEveryObjectThatOutline) {
+    const std::string sphere = "--mesh sphere --width 320 --height 240 --distance 6 --fov 40";
+    const Coverage none = coverage(render(sphere + " --outline none"), 255, 0, 255);
+    EXPECT_EQ(none.outline, 0u);
+    EXPECT_GT(none.object, 2000u);
+    const Coverage hull = coverage(
+        render(sphere + " --outline hull --outline-width 3 --outline-color ff00ff"), 255, 0, 255);
+    EXPECT_NEAR(hull.band(), 3.0, 0.5) << "a 3 px band around the sphere";
+    EXPECT_NEAR(static_cast<double>(hull.object), static_cast<double>(none.object),
+                static_cast<double>(none.object) * 0.02)
+        << "and none over it";
+    const Coverage wide = coverage(
+        render(sphere + " --outline hull --outline-width 6 --outline-color ff00ff"), 255, 0, 255);
+    EXPECT_NEAR(wide.band(), 6.0, 0.5);
+    const Coverage edges =
+        coverage(render(sphere + " --outline edges --outline-color 00ff00"), 0, 255, 0);
+    EXPECT_GT(edges.outline, 200u) << "lines in the colour given";
+    const Coverage colour = coverage(
+        render(sphere + " --outline edges --edges colour --outline-color 00ff00"), 0, 255, 0);
+    EXPECT_GT(colour.outline, 200u) << "Sobel on the colour image finds the silhouette too";
+}
+
+TEST(RenderTool, OutlineFlagsReplaceOrRemoveTheScenesOwn) {
+    const fs::path level = unique_temp("outlined.json");
+    std::ofstream(level) << R"({"inkwell_level": 1, "objects": [{"mesh": "sphere",
+        "outline": {"method": "hull", "width": 2, "color": [1, 0, 1]}}]})";
+    const std::string args = "--scene " + level.string() + " --width 320 --height 240";
+    const Coverage own = coverage(render(args), 255, 0, 255);
+    EXPECT_NEAR(own.band(), 2.0, 0.5) << "the level's outline";
+    EXPECT_EQ(coverage(render(args + " --outline none"), 255, 0, 255).outline, 0u)
+        << "--outline none removes it";
+    EXPECT_NEAR(coverage(render(args + " --outline-width 5"), 255, 0, 255).band(), 5.0, 0.5)
+        << "--outline-width alone changes the object's own outline";
+    EXPECT_GT(coverage(render(args + " --outline-color 00ff00"), 0, 255, 0).outline, 500u);
+    fs::remove(level);
+}
+
+TEST(RenderTool, CameraFlagsPlaceAnOrbitCamera) {
+    const std::string sphere = "--mesh sphere --width 320 --height 240";
+    // A sphere of radius 1 at distance d fills a disc of radius tan(asin(1/d)) / tan(fov/2).
+    const auto radius = [](const Image& img) {
+        return std::sqrt(static_cast<double>(coverage(img, 255, 0, 255).object) / 3.14159265);
+    };
+    const double near = radius(render(sphere + " --distance 5 --fov 40"));
+    const double far = radius(render(sphere + " --distance 10 --fov 40"));
+    const double wide = radius(render(sphere + " --distance 5 --fov 80"));
+    const auto expected = [](double d, double fov_deg) {
+        return std::tan(std::asin(1.0 / d)) / std::tan(fov_deg * 3.14159265 / 360.0) * 120.0;
+    };
+    EXPECT_NEAR(near, expected(5, 40), 1.5);
+    EXPECT_NEAR(far, expected(10, 40), 1.5);
+    EXPECT_NEAR(wide, expected(5, 80), 1.5);
+    // The angles turn the view: a torus seen from above is a ring, seen edge-on a band.
+    const Coverage above =
+        coverage(render("--mesh torus --width 320 --height 240 --elevation 89"), 255, 0, 255);
+    const Coverage side = coverage(
+        render("--mesh torus --width 320 --height 240 --elevation 0 --azimuth 90"), 255, 0, 255);
+    EXPECT_GT(above.object, side.object * 2);
+}
+
+TEST(RenderTool, BadOutlineArgumentsExitWithTwoAndOneLine) {
+    std::string log;
+    EXPECT_EQ(run("--mesh cube --outline hull --outline-color 12zz45 --out " +
+                      unique_temp("x.png").string(),
+                  &log),
+              2);
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    EXPECT_NE(log.find("--outline-color 12zz45"), std::string::npos) << log;
+    EXPECT_EQ(run("--mesh cube --outline glow", &log), 2);
+    EXPECT_EQ(run("--mesh cube --edges sobel", &log), 2);
+    EXPECT_EQ(run("--mesh cube --fov 0", &log), 2);
+    EXPECT_EQ(run("--mesh cube --distance -1", &log), 2);
+}
+
 TEST(RenderTool, HelpDocumentsEveryFlag) {
     std::string help;
     ASSERT_EQ(run("--help", &help), 0);
-    for (const char* flag : {"--scene", "--mesh", "--style", "--shades", "--outline", "--width",
-                             "--height", "--hud", "--out", "--validate", "--device"}) {
+    for (const char* flag :
+         {"--scene", "--mesh", "--style", "--shades", "--outline", "--width", "--height", "--hud",
+          "--out", "--validate", "--device", "--outline-width", "--outline-color", "--edges",
+          "--distance", "--fov", "--azimuth", "--elevation"}) {
         EXPECT_NE(help.find(flag), std::string::npos) << flag;
     }
 }

@@ -1,0 +1,112 @@
+// The outline passes without a GPU: what each pass reads and writes, when it runs (only for the
+// objects whose ObjectData outline flags ask for it), and the tools' parsers and set_outlines.
+#include "outline/edge_pass.hpp"
+#include "outline/hull_pass.hpp"
+
+#include <ink/render/frame_scene.hpp>
+#include <ink/styles/outline.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace ink;
+using render::Target;
+using render::target_bit;
+
+// A frame of `flags.size()` objects, one draw each, with these ObjectData::ids.w flags.
+render::FrameScene frame_with(const std::vector<std::uint32_t>& flags, float width = 2.0f) {
+    render::FrameScene frame;
+    for (std::size_t i = 0; i < flags.size(); ++i) {
+        render::ObjectData o;
+        o.ids.w = flags[i];
+        o.outline = {0.0f, 0.0f, 0.0f, width};
+        render::DrawItem item;
+        item.mesh = MeshHandle{static_cast<std::uint32_t>(i), 1};
+        item.object = frame.draws.add_object(o);
+        frame.draws.items.push_back(item);
+    }
+    return frame;
+}
+
+TEST(OutlinePasses, ReadAndWriteWhatTheFramePlanNeeds) {
+    const styles::HullPass hull;
+    const styles::EdgePass edges;
+    EXPECT_EQ(hull.name(), "hull");
+    EXPECT_EQ(edges.name(), "edges");
+    EXPECT_EQ(hull.reads(), target_bit(Target::Color) | target_bit(Target::Depth))
+        << "the hull loads colour and depth; it needs no normal or id target of its own";
+    EXPECT_NE(hull.writes() & target_bit(Target::Id), 0u) << "it writes ids like any object";
+    EXPECT_EQ(edges.reads(),
+              target_bit(Target::Color) | target_bit(Target::Normal) | target_bit(Target::Id));
+    EXPECT_EQ(edges.writes(), target_bit(Target::Output)) << "lines go over the composite";
+}
+
+TEST(OutlinePasses, RunOnlyForObjectsThatAskForThem) {
+    styles::HullPass hull;
+    styles::EdgePass edges;
+    render::FrameScene none = frame_with({0u, 0u});
+    EXPECT_FALSE(hull.prepare(nullptr, none));
+    EXPECT_FALSE(edges.prepare(nullptr, none));
+    render::FrameScene one_hull = frame_with({0u, render::OUTLINE_HULL});
+    EXPECT_TRUE(hull.prepare(nullptr, one_hull));
+    EXPECT_FALSE(edges.prepare(nullptr, one_hull));
+    render::FrameScene one_edges = frame_with({render::OUTLINE_EDGES, 0u});
+    EXPECT_FALSE(hull.prepare(nullptr, one_edges));
+    EXPECT_TRUE(edges.prepare(nullptr, one_edges));
+    render::FrameScene empty;
+    EXPECT_FALSE(hull.prepare(nullptr, empty));
+    EXPECT_FALSE(edges.prepare(nullptr, empty));
+}
+
+TEST(OutlineParsers, MethodsAndColours) {
+    std::optional<scene::OutlineMethod> m = scene::OutlineMethod::Hull;
+    EXPECT_TRUE(styles::parse_outline_method("none", m));
+    EXPECT_FALSE(m.has_value());
+    EXPECT_TRUE(styles::parse_outline_method("both", m));
+    EXPECT_EQ(m, scene::OutlineMethod::Both);
+    EXPECT_TRUE(styles::parse_outline_method("edges", m));
+    EXPECT_EQ(m, scene::OutlineMethod::Edges);
+    EXPECT_FALSE(styles::parse_outline_method("glow", m));
+    styles::EdgeMethod e = styles::EdgeMethod::DepthNormal;
+    EXPECT_TRUE(styles::parse_edge_method("colour", e));
+    EXPECT_EQ(e, styles::EdgeMethod::Colour);
+    EXPECT_FALSE(styles::parse_edge_method("color", e));
+
+    auto c = styles::parse_hex_color("FF8000");
+    ASSERT_TRUE(c);
+    EXPECT_FLOAT_EQ(c->r, 1.0f);
+    EXPECT_FLOAT_EQ(c->g, 128.0f / 255.0f);
+    EXPECT_FLOAT_EQ(c->b, 0.0f);
+    auto hash = styles::parse_hex_color("#00ff7f");
+    ASSERT_TRUE(hash);
+    EXPECT_FLOAT_EQ(hash->b, 127.0f / 255.0f);
+    for (const char* bad : {"", "12345", "1234567", "GG0000", "00 000"}) {
+        auto refused = styles::parse_hex_color(bad);
+        ASSERT_FALSE(refused) << bad;
+        EXPECT_NE(refused.error().message.find("RRGGBB"), std::string::npos);
+    }
+}
+
+TEST(OutlineParsers, SetOutlinesGivesOrRemovesEveryRenderablesOutline) {
+    ecs::World world;
+    const ecs::Entity a = world.create();
+    const ecs::Entity b = world.create();
+    const ecs::Entity light = world.create();
+    world.emplace<scene::Renderable>(a);
+    world.emplace<scene::Renderable>(b);
+    world.emplace<scene::Light>(light);
+    scene::Outline o;
+    o.method = scene::OutlineMethod::Edges;
+    o.width = 3.0f;
+    styles::set_outlines(world, o);
+    ASSERT_TRUE(world.has<scene::Outline>(a));
+    EXPECT_EQ(world.get<scene::Outline>(b).method, scene::OutlineMethod::Edges);
+    EXPECT_FLOAT_EQ(world.get<scene::Outline>(b).width, 3.0f);
+    EXPECT_FALSE(world.has<scene::Outline>(light)) << "only what is drawn";
+    styles::set_outlines(world, std::nullopt);
+    EXPECT_FALSE(world.has<scene::Outline>(a));
+    EXPECT_FALSE(world.has<scene::Outline>(b));
+}
+
+} // namespace
