@@ -13,7 +13,7 @@ add_library(ink_capture STATIC
     svg_charts.cpp)
 add_library(ink::capture ALIAS ink_capture)
 target_include_directories(ink_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ink_capture PUBLIC ink::app ink::timing ink::tools_common
+target_link_libraries(ink_capture PUBLIC ink::app ink::outline ink::timing ink::tools_common
                                          nlohmann_json::nlohmann_json)
 ink_target_warnings(ink_capture)
 

@@ -9,6 +9,7 @@
 #include <ink/render/camera.hpp>
 #include <ink/scene/components.hpp>
 #include <ink/scene/hierarchy.hpp>
+#include <ink/styles/outline.hpp>
 #include <ink/timing/frame_summary.hpp>
 
 #include <glm/gtc/quaternion.hpp>
@@ -84,6 +85,12 @@ ecs::Entity place_camera(app::App& app, const std::vector<ecs::Entity>& renderab
     return e;
 }
 
+// One measured segment per round: a style under an outline.
+struct Segment {
+    scene::StyleId style = 0;
+    std::optional<scene::Outline> outline;
+};
+
 std::int64_t median_of(const std::vector<FrameRecord>& frames, std::size_t first) {
     std::vector<std::int64_t> v;
     for (std::size_t i = first; i < frames.size(); ++i) {
@@ -98,12 +105,31 @@ std::int64_t median_of(const std::vector<FrameRecord>& frames, std::size_t first
 
 } // namespace
 
+Result<std::vector<std::string>> parse_outline_list(const std::string& list) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string name = list.substr(start, comma - start);
+        std::optional<scene::OutlineMethod> method;
+        if (!styles::parse_outline_method(name, method)) {
+            return error(ErrorKind::InvalidInput,
+                         "--outline: unknown outline '" + name + "' (none|hull|edges|both)");
+        }
+        if (std::find(out.begin(), out.end(), name) != out.end()) {
+            return error(ErrorKind::InvalidInput, "--outline: '" + name + "' is listed twice");
+        }
+        out.push_back(name);
+        start = comma + 1;
+    }
+    return out;
+}
+
 Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::string>& styles,
                                   Progress& progress, const std::atomic<bool>& stop,
                                   const Plugins& plugins) {
     CaptureResult result;
     result.options = opt;
-    result.styles = styles;
     result.drain_frames = gpu::FRAMES_IN_FLIGHT;
     PathState state; // before the App: the App's schedule holds a reference to it
 
@@ -125,7 +151,29 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     if (plugins) {
         plugins(app);
     }
-    std::vector<scene::StyleId> models;
+    auto outlines = parse_outline_list(opt.outline);
+    if (!outlines) {
+        return outlines.error();
+    }
+    auto color = styles::parse_hex_color(opt.outline_color);
+    if (!color) {
+        return error(ErrorKind::InvalidInput,
+                     "--outline-color " + opt.outline_color + ": " + color.error().message);
+    }
+    styles::EdgeSettings edges;
+    if (!styles::parse_edge_method(opt.edges, edges.method)) {
+        return error(ErrorKind::InvalidInput, "--edges " + opt.edges + ": unknown");
+    }
+    const std::vector<std::string> passes = app.renderer().pass_names();
+    const auto has = [&](const char* pass) {
+        return std::find(passes.begin(), passes.end(), pass) != passes.end();
+    };
+    if (*outlines != std::vector<std::string>{"none"} && (!has("hull") || !has("edges"))) {
+        return error(ErrorKind::Internal,
+                     "--outline needs the outline passes (add styles::OutlinePlugin to the App)");
+    }
+    // Each style under each outline, in that order within a round.
+    std::vector<Segment> segments;
     for (const std::string& name : styles) {
         const auto id = app.styles().id_named(name);
         if (!id) {
@@ -133,7 +181,19 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
                          "--styles: unknown style '" + name +
                              "' (registered: " + app.styles().name_list("|") + ")");
         }
-        models.push_back(*id);
+        for (const std::string& o : *outlines) {
+            Segment segment{*id, std::nullopt};
+            std::optional<scene::OutlineMethod> method;
+            (void)styles::parse_outline_method(o, method);
+            if (method) {
+                segment.outline = scene::Outline{};
+                segment.outline->method = *method;
+                segment.outline->width = opt.outline_width;
+                segment.outline->color = *color;
+            }
+            segments.push_back(segment);
+            result.styles.push_back(method ? name + "+" + o : name);
+        }
     }
 
     const std::filesystem::path scene_path =
@@ -168,7 +228,8 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
         w.patch<scene::Transform>(state.camera) = camera_transform(state.path, state.frame);
         w.resource<app::Time>().elapsed_seconds = static_cast<double>(state.frame) / 60.0;
     });
-    apply_style(world, renderables, models.front());
+    world.set_resource<styles::EdgeSettings>(edges);
+    apply_style(world, renderables, segments.front().style);
     INK_TRY(app.prepare());
 
     glm::vec3 eye(0.0f);
@@ -201,8 +262,8 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     const auto rounds = static_cast<std::uint32_t>(opt.rounds);
     ProgressState ps;
     ps.rounds = rounds;
-    ps.total = std::uint64_t{rounds} * styles.size() * (warmup + frames + result.drain_frames);
-    result.screenshots.resize(styles.size());
+    ps.total = std::uint64_t{rounds} * segments.size() * (warmup + frames + result.drain_frames);
+    result.screenshots.resize(segments.size());
     result.pipelines_at_start = app.device().pipelines_created();
 
     // One frame on path frame `path_frame`; `record` adds it to the measured frames.
@@ -249,9 +310,10 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     };
 
     for (std::uint32_t r = 0; r < rounds; ++r) {
-        for (std::uint32_t s = 0; s < styles.size(); ++s) {
-            apply_style(world, renderables, models[s]);
-            ps.style = styles[s];
+        for (std::uint32_t s = 0; s < segments.size(); ++s) {
+            apply_style(world, renderables, segments[s].style);
+            styles::set_outlines(world, segments[s].outline);
+            ps.style = result.styles[s];
             ps.round = r;
             ps.phase = "warm-up";
             ps.frame = 0;
@@ -287,7 +349,7 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
                 auto shot = app.offscreen()->take_readback();
                 if (!shot) {
                     return error(ErrorKind::Internal,
-                                 "the screenshot of " + styles[s] + " was not read back");
+                                 "the screenshot of " + result.styles[s] + " was not read back");
                 }
                 result.screenshots[s] = std::move(*shot);
             }

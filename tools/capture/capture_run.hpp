@@ -20,7 +20,12 @@ namespace ink::capture {
 /// Adds the styles (and passes) a capture measures to its App, before the scene loads.
 using Plugins = std::function<void(app::App&)>;
 
-/// Runs the capture of `styles` (names the plugins register). Errors keep their kind (no device
+/// The outline methods of an Options::outline list, each once, in order ("none" stays "none");
+/// the error is the one line to print.
+Result<std::vector<std::string>> parse_outline_list(const std::string& list);
+
+/// Runs the capture of `styles` (names the plugins register), each under every outline of
+/// opt.outline. Errors keep their kind (no device
 /// / bad level / unknown style: exit 2; GPU or internal: exit 1). `stop` set (SIGINT) ends the
 /// run with an error after the current frame.
 Result<CaptureResult> run_capture(const Options& options, const std::vector<std::string>& styles,

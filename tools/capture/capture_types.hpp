@@ -23,8 +23,14 @@ struct Options {
     std::uint32_t height = 720;
     std::string device;     ///< "", "cpu", "gpu" or part of the device name
     std::uint32_t seed = 0; ///< phase of the camera orbit
-    bool validate = false;  ///< Vulkan validation layer; any message fails the run
-    std::string out;        ///< report folder
+    /// Comma list of none, hull, edges, both: every style is measured once with each (every
+    /// object gets that outline); "style+method" names the segments with an outline.
+    std::string outline = "none";
+    float outline_width = 2.0f;           ///< pixels
+    std::string outline_color = "000000"; ///< RRGGBB, display-referred
+    std::string edges = "depth-normal";   ///< depth-normal or colour
+    bool validate = false;                ///< Vulkan validation layer; any message fails the run
+    std::string out;                      ///< report folder
 };
 
 /// One measured frame.
@@ -77,7 +83,7 @@ struct CaptureResult {
     SceneFacts scene;
     CameraPath path;
     bool malloc_tuned = false;
-    std::vector<std::string> styles;         ///< in measurement order
+    std::vector<std::string> styles;         ///< segment names ("plain", "plain+hull"), in order
     std::vector<std::string> passes;         ///< GPU passes reported (those that ran)
     std::vector<FrameRecord> frames;         ///< in measurement order
     std::vector<gpu::HostImage> screenshots; ///< per style: path frame SCREENSHOT_FRAME

@@ -9,6 +9,7 @@
 #include <ink/core/log.hpp>
 #include <ink/render/style_library.hpp>
 #include <ink/styles/builtin.hpp>
+#include <ink/styles/outline.hpp>
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
 
@@ -118,6 +119,13 @@ int run(const ink::capture::Options& opt, int argc, char** argv) {
     if (!styles) {
         return ink::tools::fail(TOOL, styles.error().message);
     }
+    if (auto outlines = ink::capture::parse_outline_list(opt.outline); !outlines) {
+        return ink::tools::fail(TOOL, outlines.error().message);
+    }
+    if (auto color = ink::styles::parse_hex_color(opt.outline_color); !color) {
+        return ink::tools::fail(TOOL, "--outline-color " + opt.outline_color + ": " +
+                                          color.error().message);
+    }
     const std::string scene =
         opt.scene.empty() ? ink::app::default_level_path().string() : opt.scene;
     if (!std::ifstream(scene)) {
@@ -177,6 +185,20 @@ int main(int argc, char** argv) {
     ink::tools::add_size_options(app, opt.width, opt.height, "render");
     ink::tools::add_device_option(app, opt.device);
     app.add_option("--seed", opt.seed, "phase of the camera orbit (same seed, same frames)")
+        ->capture_default_str();
+    app.add_option("--outline", opt.outline,
+                   "outlines every style is measured with: a comma list of none, hull, edges, "
+                   "both (e.g. none,hull,edges,both); a segment with one is named style+method")
+        ->capture_default_str();
+    app.add_option("--outline-width", opt.outline_width, "outline width in pixels")
+        ->check(CLI::Range(0.01f, 1000.0f))
+        ->capture_default_str();
+    app.add_option("--outline-color", opt.outline_color, "outline colour RRGGBB")
+        ->capture_default_str();
+    app.add_option("--edges", opt.edges,
+                   "how edges are found: depth-normal (depth and normal targets) or colour "
+                   "(Sobel on the colour image)")
+        ->check(CLI::IsMember({"depth-normal", "colour"}))
         ->capture_default_str();
     ink::tools::add_validate_flag(app, opt.validate);
     app.add_option("--out", opt.out, "report folder (created when missing)")->required();

@@ -104,8 +104,14 @@ std::string summary_table(const CaptureResult& r, const std::vector<StyleStats>&
     if (gpu_cols > 0) {
         s += "<th colspan=\"" + std::to_string(gpu_cols) + "\">GPU median (ms)</th>";
     }
+    const bool outlined = std::any_of(stats.begin(), stats.end(), [](const StyleStats& st) {
+        return st.outline_ratio.has_value();
+    });
     if (have_ratio) {
         s += "<th colspan=\"2\">Relative to plain</th>";
+    }
+    if (outlined) {
+        s += "<th colspan=\"2\">Relative to no outline</th>";
     }
     s += "<th colspan=\"2\">Scene pass</th></tr><tr><th class=\"name\">Style</th><th>Frames</th>"
          "<th>Median</th><th>Mean</th><th>p95</th><th>p99</th><th>Min</th><th>Max</th>"
@@ -116,8 +122,8 @@ std::string summary_table(const CaptureResult& r, const std::vector<StyleStats>&
     if (!r.passes.empty()) {
         s += "<th>total</th>";
     }
-    if (have_ratio) {
-        s += "<th>Median</th><th>Min\u2013max</th>";
+    for (const bool shown : {have_ratio, outlined}) {
+        s += shown ? "<th>Median</th><th>Min\u2013max</th>" : "";
     }
     s += "<th>Draws</th><th>Binds</th></tr></thead><tbody>";
     auto counts = [](const CountRange& c) {
@@ -139,11 +145,16 @@ std::string summary_table(const CaptureResult& r, const std::vector<StyleStats>&
             s += "<td>" + (st.gpu_total ? ms(st.gpu_total->median_ms) : std::string("n/a")) +
                  "</td>";
         }
+        const auto ratio_cells = [](const std::optional<RatioSummary>& ratio) {
+            return ratio ? "<td><strong>\u00d7" + fixed(ratio->median, 3) + "</strong></td><td>" +
+                               fixed(ratio->min, 3) + "\u2013" + fixed(ratio->max, 3) + "</td>"
+                         : std::string("<td>n/a</td><td>n/a</td>");
+        };
         if (have_ratio) {
-            s += st.ratio
-                     ? "<td><strong>\u00d7" + fixed(st.ratio->median, 3) + "</strong></td><td>" +
-                           fixed(st.ratio->min, 3) + "\u2013" + fixed(st.ratio->max, 3) + "</td>"
-                     : "<td>n/a</td><td>n/a</td>";
+            s += ratio_cells(st.ratio);
+        }
+        if (outlined) {
+            s += ratio_cells(st.outline_ratio);
         }
         s += "<td>" + counts(st.draws) + "</td><td>" + counts(st.pipeline_binds) + "</td></tr>";
     }

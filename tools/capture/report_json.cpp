@@ -71,15 +71,22 @@ json report_json(const CaptureResult& r, const std::vector<StyleStats>& stats) {
                                                      static_cast<double>(plain))
                                               : json(nullptr);
             }
+            if (const auto own = no_outline_index(r, s)) {
+                const std::int64_t without = stats[*own].round_median_ns[i];
+                round["ratio_to_no_outline"] =
+                    without > 0 ? json(static_cast<double>(st.round_median_ns[i]) /
+                                       static_cast<double>(without))
+                                : json(nullptr);
+            }
             rounds.push_back(std::move(round));
         }
-        json ratio = nullptr;
-        if (st.ratio) {
-            ratio = {{"median", st.ratio->median},
-                     {"min", st.ratio->min},
-                     {"max", st.ratio->max},
-                     {"rounds", st.ratio->rounds.size()}};
-        }
+        const auto summary = [](const std::optional<RatioSummary>& ratio) {
+            return ratio ? json{{"median", ratio->median},
+                                {"min", ratio->min},
+                                {"max", ratio->max},
+                                {"rounds", ratio->rounds.size()}}
+                         : json(nullptr);
+        };
         styles.push_back({
             {"name", st.name},
             {"frames", st.cpu.frames},
@@ -90,7 +97,8 @@ json report_json(const CaptureResult& r, const std::vector<StyleStats>& stats) {
             {"draws", range(st.draws)},
             {"pipeline_binds", range(st.pipeline_binds)},
             {"rounds", std::move(rounds)},
-            {"ratio_to_plain", std::move(ratio)},
+            {"ratio_to_plain", summary(st.ratio)},
+            {"ratio_to_no_outline", summary(st.outline_ratio)},
             {"screenshot", screenshot_name(st.name)},
         });
     }
@@ -119,7 +127,11 @@ json report_json(const CaptureResult& r, const std::vector<StyleStats>& stats) {
           {"rounds", o.rounds},
           {"drain_frames", r.drain_frames},
           {"seed", o.seed},
-          {"styles", r.styles}}},
+          {"styles", r.styles},
+          {"outlines", o.outline},
+          {"outline_width", o.outline_width},
+          {"outline_color", o.outline_color},
+          {"edges", o.edges}}},
         {"camera",
          {{"path", "orbit"},
           {"from_level", r.path.from_level},

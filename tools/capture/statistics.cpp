@@ -17,6 +17,31 @@ std::int64_t median_ns(std::vector<std::int64_t> values) {
     return values[timing::nearest_rank(values.size(), 50.0) - 1];
 }
 
+// Per-round ratios of segment `s`'s median to segment `base`'s and their summary; nullopt when no
+// round has both.
+std::optional<RatioSummary> ratio_to(const std::vector<StyleStats>& stats, std::size_t s,
+                                     std::size_t base, std::size_t rounds) {
+    RatioSummary ratio;
+    for (std::size_t r = 0; r < rounds; ++r) {
+        const std::int64_t own = stats[s].round_median_ns[r];
+        const std::int64_t other = stats[base].round_median_ns[r];
+        // A segment against itself is exactly 1. A round without a baseline median (no frames,
+        // or a clock that did not move) has no ratio and is left out.
+        if (s == base) {
+            ratio.rounds.push_back(1.0);
+        } else if (other > 0) {
+            ratio.rounds.push_back(static_cast<double>(own) / static_cast<double>(other));
+        }
+    }
+    if (ratio.rounds.empty()) {
+        return std::nullopt;
+    }
+    ratio.median = nearest_rank_median(ratio.rounds);
+    ratio.min = *std::min_element(ratio.rounds.begin(), ratio.rounds.end());
+    ratio.max = *std::max_element(ratio.rounds.begin(), ratio.rounds.end());
+    return ratio;
+}
+
 } // namespace
 
 timing::FrameSummary summarize(std::span<const std::int64_t> durations_ns) {
@@ -95,30 +120,28 @@ std::vector<StyleStats> compute_stats(const CaptureResult& result) {
     }
 
     const auto base = baseline_index(result);
-    if (!base) {
-        return stats;
-    }
     for (std::size_t s = 0; s < stats.size(); ++s) {
-        RatioSummary ratio;
-        for (std::size_t r = 0; r < rounds; ++r) {
-            const std::int64_t own = stats[s].round_median_ns[r];
-            const std::int64_t plain = stats[*base].round_median_ns[r];
-            // Plain against itself is exactly 1. A round without a plain median (no frames, or
-            // a clock that did not move) has no ratio and is left out.
-            if (s == *base) {
-                ratio.rounds.push_back(1.0);
-            } else if (plain > 0) {
-                ratio.rounds.push_back(static_cast<double>(own) / static_cast<double>(plain));
-            }
+        if (base) {
+            stats[s].ratio = ratio_to(stats, s, *base, rounds);
         }
-        if (!ratio.rounds.empty()) {
-            ratio.median = nearest_rank_median(ratio.rounds);
-            ratio.min = *std::min_element(ratio.rounds.begin(), ratio.rounds.end());
-            ratio.max = *std::max_element(ratio.rounds.begin(), ratio.rounds.end());
-            stats[s].ratio = ratio;
+        if (const auto own = no_outline_index(result, s)) {
+            stats[s].outline_ratio = ratio_to(stats, s, *own, rounds);
         }
     }
     return stats;
+}
+
+std::optional<std::size_t> no_outline_index(const CaptureResult& result, std::size_t segment) {
+    const std::string& name = result.styles[segment];
+    const std::size_t plus = name.find('+');
+    if (plus == std::string::npos) {
+        return std::nullopt;
+    }
+    const auto it = std::find(result.styles.begin(), result.styles.end(), name.substr(0, plus));
+    if (it == result.styles.end()) {
+        return std::nullopt;
+    }
+    return static_cast<std::size_t>(it - result.styles.begin());
 }
 
 } // namespace ink::capture

@@ -1,7 +1,8 @@
 #pragma once
 // Per-style figures of a capture: CPU frame time summary (the timing module's definitions:
 // nearest-rank percentiles, FPS = frames / elapsed), GPU ms per pass, command counts, and the
-// ratio to plain from per-round medians. See docs/capture.md ("How the numbers are made").
+// ratio to plain (and of an outlined segment to the same style without outline) from per-round
+// medians. See docs/capture.md ("How the numbers are made").
 
 #include "capture_types.hpp"
 
@@ -45,6 +46,8 @@ struct StyleStats {
     std::optional<timing::FrameSummary> gpu_total; ///< sum of the passes, per frame
     std::size_t gpu_frames = 0;                    ///< frames with GPU times
     std::optional<RatioSummary> ratio;             ///< nullopt without plain in the capture
+    /// "style+outline" segments: the ratio to the same style without outline (when captured).
+    std::optional<RatioSummary> outline_ratio;
     CountRange draws;
     CountRange pipeline_binds;
 };
@@ -52,6 +55,10 @@ struct StyleStats {
 /// The figures of every style, in CaptureResult::styles order. Ratios are filled only when
 /// BASELINE_STYLE was captured; plain's own ratio is exactly 1.0 in every round.
 std::vector<StyleStats> compute_stats(const CaptureResult& result);
+
+/// The segment of the same style without outline ("cel-hsl" for "cel-hsl+hull"), if captured;
+/// nullopt for a segment without outline.
+std::optional<std::size_t> no_outline_index(const CaptureResult& result, std::size_t segment);
 
 /// Index of BASELINE_STYLE in result.styles, if captured.
 std::optional<std::size_t> baseline_index(const CaptureResult& result);

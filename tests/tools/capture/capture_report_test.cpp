@@ -87,6 +87,39 @@ TEST(CaptureStatistics, RatiosArePerRoundMediansOverPlainsInTheSameRound) {
     EXPECT_EQ(stats[1].pipeline_binds.max, 2u);
 }
 
+TEST(CaptureStatistics, OutlinedSegmentsHaveARatioToTheSameStyleWithoutOutline) {
+    // Segments as --outline none,hull names them; cel-hsl+edges has no cel-hsl to compare with.
+    const CaptureResult r =
+        synthetic({"plain", "plain+hull", "cel-rgb", "cel-rgb+hull", "cel-hsl+edges"},
+                  {{{10, 10}, {20, 20}},
+                   {{12, 12}, {30, 30}},
+                   {{20, 20}, {10, 10}},
+                   {{25, 25}, {11, 11}},
+                   {{40, 40}, {40, 40}}});
+    const std::vector<StyleStats> stats = compute_stats(r);
+    EXPECT_FALSE(stats[0].outline_ratio) << "no outline: nothing to compare with";
+    ASSERT_TRUE(stats[1].outline_ratio);
+    EXPECT_DOUBLE_EQ(stats[1].outline_ratio->rounds[0], 1.2);
+    EXPECT_DOUBLE_EQ(stats[1].outline_ratio->rounds[1], 1.5);
+    EXPECT_DOUBLE_EQ(stats[1].outline_ratio->max, 1.5);
+    ASSERT_TRUE(stats[3].outline_ratio);
+    EXPECT_DOUBLE_EQ(stats[3].outline_ratio->rounds[0], 1.25) << "to cel-rgb, not to plain";
+    EXPECT_DOUBLE_EQ(stats[3].outline_ratio->rounds[1], 1.1);
+    EXPECT_DOUBLE_EQ(stats[3].ratio->rounds[0], 2.5) << "the ratio to plain stays";
+    EXPECT_FALSE(stats[4].outline_ratio) << "cel-hsl was not captured";
+    const auto j = report_json(r, stats);
+    EXPECT_TRUE(j["styles"][0]["ratio_to_no_outline"].is_null());
+    EXPECT_DOUBLE_EQ(j["styles"][3]["ratio_to_no_outline"]["median"].get<double>(), 1.1);
+    EXPECT_DOUBLE_EQ(j["styles"][3]["rounds"][0]["ratio_to_no_outline"].get<double>(), 1.25);
+    EXPECT_FALSE(j["styles"][0]["rounds"][0].contains("ratio_to_no_outline"));
+    EXPECT_NE(report_html(r, stats, {}).find("Relative to no outline"), std::string::npos);
+    EXPECT_EQ(report_html(synthetic({"plain"}, {{{10}}}),
+                          compute_stats(synthetic({"plain"}, {{{10}}})), {})
+                  .find("Relative to no outline"),
+              std::string::npos)
+        << "no column without outlined segments";
+}
+
 TEST(CaptureStatistics, NoPlainNoRatios) {
     const CaptureResult r = synthetic({"cel-rgb", "cel-hsl"}, {{{10, 11}}, {{12, 13}}});
     for (const StyleStats& s : compute_stats(r)) {
@@ -139,9 +172,13 @@ TEST(CaptureReport, JsonHasTheDocumentedFields) {
                           "resolution", "scene", "settings", "camera", "pipelines", "styles"}) {
         EXPECT_TRUE(j.contains(k)) << k;
     }
+    for (const char* k : {"styles", "outlines", "outline_width", "outline_color", "edges"}) {
+        EXPECT_TRUE(j["settings"].contains(k)) << k;
+    }
     const auto& s = j["styles"][1];
-    for (const char* k : {"name", "frames", "cpu_ms", "fps", "gpu_ms", "ratio_to_plain", "draws",
-                          "pipeline_binds", "rounds", "screenshot"}) {
+    for (const char* k :
+         {"name", "frames", "cpu_ms", "fps", "gpu_ms", "ratio_to_plain", "ratio_to_no_outline",
+          "draws", "pipeline_binds", "rounds", "screenshot"}) {
         EXPECT_TRUE(s.contains(k)) << k;
     }
     for (const char* k : {"min", "mean", "median", "p95", "p99", "max"}) {

@@ -416,11 +416,58 @@ TEST_F(CaptureToolErrors, BadArguments) {
     EXPECT_NE(err.find("twice"), std::string::npos) << err;
 }
 
+TEST_F(CaptureToolErrors, BadOutlines) {
+    const fs::path dir = scratch("err-outline") / "out";
+    expect_error("--outline glow --frames 1 --out " + dir.string(), "unknown outline 'glow'", dir);
+    expect_error("--outline none,hull,hull --frames 1 --out " + dir.string(), "twice", dir);
+    expect_error("--outline hull --outline-color 12345 --frames 1 --out " + dir.string(),
+                 "--outline-color 12345", dir);
+    EXPECT_FALSE(fs::exists(dir));
+    std::string err;
+    EXPECT_EQ(run_tool("--edges sobel --out " + dir.string(), nullptr, &err), 2);
+    EXPECT_EQ(line_count(err), 1u) << err;
+}
+
+class CaptureToolOutlines : public CaptureToolErrors {};
+
+// Each style under each outline, in one run: the outline passes are timed and every outlined
+// segment has its ratio to the same style without outline.
+TEST_F(CaptureToolOutlines, AreMeasuredAgainstTheSameStyleWithout) {
+    const fs::path dir = scratch("outlines") / "out";
+    std::string err;
+    const int code = run_tool("--styles plain,cel-hsl --outline none,hull,both --rounds 1 "
+                              "--frames 3 --warmup 1 --width 160 --height 90 --validate --out " +
+                                  dir.string(),
+                              nullptr, &err);
+    if (no_device(err)) {
+        GTEST_SKIP() << err;
+    }
+    ASSERT_EQ(code, 0) << err;
+    const json r = json::parse(read_bytes(dir / "report.json"));
+    EXPECT_EQ(r["settings"]["styles"], (json{"plain", "plain+hull", "plain+both", "cel-hsl",
+                                             "cel-hsl+hull", "cel-hsl+both"}));
+    const auto passes = r["gpu_passes"].get<std::vector<std::string>>();
+    if (r["device"]["timestamps"].get<bool>()) {
+        EXPECT_NE(std::find(passes.begin(), passes.end(), "hull"), passes.end());
+        EXPECT_NE(std::find(passes.begin(), passes.end(), "edges"), passes.end());
+    }
+    for (const json& s : r["styles"]) {
+        const std::string name = s["name"];
+        EXPECT_EQ(s["ratio_to_no_outline"].is_null(), name.find('+') == std::string::npos) << name;
+        EXPECT_TRUE(fs::is_regular_file(dir / s["screenshot"].get<std::string>())) << name;
+    }
+    EXPECT_NE(read_bytes(dir / "screenshot-plain.png"),
+              read_bytes(dir / "screenshot-plain_hull.png"))
+        << "the outline shows";
+    EXPECT_EQ(r["pipelines"]["created_during_measurement"], 0);
+}
+
 TEST(CaptureToolHelp, DocumentsEveryFlag) {
     std::string out;
     ASSERT_EQ(run_tool("--help", &out), 0);
     for (const char* flag : {"--scene", "--styles", "--frames", "--warmup", "--rounds", "--width",
-                             "--height", "--device", "--seed", "--validate", "--out"}) {
+                             "--height", "--device", "--seed", "--validate", "--out", "--outline",
+                             "--outline-width", "--outline-color", "--edges"}) {
         EXPECT_NE(out.find(flag), std::string::npos) << flag;
     }
     EXPECT_NE(out.find("plain"), std::string::npos) << "lists the registered styles";
