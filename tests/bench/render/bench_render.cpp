@@ -1,6 +1,8 @@
 // bench-render: cost of one lit 1280x720 frame on the current device (lavapipe here) for a
 // scene of ~100k triangles, and the page faults per frame (glibc malloc tuning on vs off:
 // run once as is and once with INK_MALLOC_TUNING=0; tuning must happen before the instance).
+// outline:0 is the plain frame; outline:1..3 the same frame with every object's hull, edges or
+// both (docs/perf.md takes their ratios to outline:0 of the same run).
 #include <ink/core/malloc_tuning.hpp>
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/presenter.hpp>
@@ -8,6 +10,7 @@
 #include <ink/render/procedural.hpp>
 #include <ink/render/renderer.hpp>
 #include <ink/styles/builtin.hpp>
+#include <ink/styles/outline.hpp>
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <memory>
 #include <sys/resource.h>
+#include <vector>
 
 namespace {
 
@@ -27,6 +31,15 @@ long minor_faults() {
     return usage.ru_minflt;
 }
 
+// CPU seconds used by the whole process (lavapipe's rasteriser threads included): the work a
+// frame costs, less sensitive than wall time to other jobs sharing the machine.
+double process_cpu_seconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
+
 struct Scene {
     std::unique_ptr<gpu::Device> device;
     std::unique_ptr<render::StyleLibrary> styles;
@@ -36,7 +49,11 @@ struct Scene {
     std::uint64_t triangles = 0;
 };
 
-std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
+// What the objects ask for (scene::Outline as the style system writes it into ObjectData).
+enum class Outlines { None, Hull, Edges, Both };
+
+std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height,
+                                  Outlines outlines = Outlines::None) {
     auto s = std::make_unique<Scene>();
     auto device = gpu::Device::create({});
     if (!device) {
@@ -49,6 +66,7 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
         return nullptr;
     }
     s->renderer = std::make_unique<render::Renderer>(*s->device, *s->styles);
+    styles::add_outline_passes(*s->renderer);
     // 5 x 5 grid alternating spheres and tori: ~100k triangles.
     const scene::MeshData sphere = render::make_sphere(0.8f, 64, 32);
     const scene::MeshData torus = render::make_torus(0.7f, 0.25f, 64, 32);
@@ -65,7 +83,11 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
                 glm::translate(glm::mat4(1.0f), glm::vec3((x - 2) * 2.2f, 0.0f, (z - 2) * 2.2f));
             obj.normal_matrix = glm::inverseTranspose(obj.model);
             obj.base_color = glm::vec4(0.3f + 0.15f * x, 0.5f, 0.9f - 0.15f * z, 1.0f);
-            obj.ids = {static_cast<std::uint32_t>(z * 5 + x + 1), 0u, 0u, 0u};
+            const std::uint32_t flags[] = {0u, render::OUTLINE_HULL, render::OUTLINE_EDGES,
+                                           render::OUTLINE_HULL | render::OUTLINE_EDGES};
+            obj.ids = {static_cast<std::uint32_t>(z * 5 + x + 1), 0u, 0u,
+                       flags[static_cast<int>(outlines)]};
+            obj.outline = {0.0f, 0.0f, 0.0f, 2.0f};
             render::DrawItem item;
             item.mesh = is_sphere ? *sphere_h : *torus_h;
             item.material = s->renderer->default_material();
@@ -83,8 +105,15 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
     s->frame.lights = {key};
     s->frame.view = render::frame_bounds({-6, -1, -6}, {6, 1, 6},
                                          static_cast<float>(width) / static_cast<float>(height));
-    const render::PipelineKey keys[] = {render::PipelineKey{}};
-    if (!s->styles->prewarm(*s->device, keys)) {
+    // Every layout the pass list may plan, as App::prepare prewarms them.
+    std::vector<render::PipelineKey> keys;
+    keys.push_back(render::PipelineKey{});
+    for (const std::uint8_t targets : s->renderer->scene_target_layouts()) {
+        render::PipelineKey k;
+        k.targets = targets;
+        keys.push_back(k);
+    }
+    if (!s->styles->prewarm(*s->device, keys) || !s->renderer->prepare(gpu::Format::RGBA8Unorm)) {
         return nullptr;
     }
     s->styles->freeze();
@@ -106,8 +135,11 @@ bool frame(Scene& s) {
     return s.presenter->present().ok();
 }
 
+// One frame with every object asking for the outline state.range(0) names (Outlines), so the
+// outline variants run in the same process as the plain frame they are compared with.
 void lit_frame_1280x720(benchmark::State& state) {
-    auto scene = make_scene(1280, 720);
+    const auto outlines = static_cast<Outlines>(state.range(0));
+    auto scene = make_scene(1280, 720, outlines);
     if (!scene) {
         state.SkipWithError("no Vulkan device or scene setup failed");
         return;
@@ -116,6 +148,7 @@ void lit_frame_1280x720(benchmark::State& state) {
         frame(*scene);
     }
     const long faults_before = minor_faults();
+    const double cpu_before = process_cpu_seconds();
     for (auto _ : state) {
         if (!frame(*scene)) {
             state.SkipWithError("frame failed");
@@ -124,13 +157,22 @@ void lit_frame_1280x720(benchmark::State& state) {
     }
     scene->device->wait_idle();
     const long faults = minor_faults() - faults_before;
+    state.counters["cpu_ms_per_frame"] =
+        (process_cpu_seconds() - cpu_before) * 1000.0 / static_cast<double>(state.iterations());
     state.counters["triangles"] = static_cast<double>(scene->triangles);
     state.counters["page_faults_per_frame"] =
         static_cast<double>(faults) / static_cast<double>(state.iterations());
     state.counters["malloc_tuned"] = malloc_tuned() ? 1.0 : 0.0;
     state.SetItemsProcessed(state.iterations());
+    const char* labels[] = {"plain", "plain+hull", "plain+edges", "plain+both"};
+    state.SetLabel(labels[static_cast<int>(outlines)]);
 }
-BENCHMARK(lit_frame_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(lit_frame_1280x720)
+    ->ArgName("outline")
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 } // namespace
 
