@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace ink::styles {
 namespace {
@@ -30,7 +31,11 @@ int tap_radius(float width) {
 } // namespace
 
 render::TargetSet EdgePass::reads() const {
-    return target_bit(Target::Color) | target_bit(Target::Normal) | target_bit(Target::Id);
+    // Only Sobel samples the colour: depth + normal edges leave the renderer free to draw the
+    // scene straight into the output (FramePlan::direct_output), which they then draw over.
+    const render::TargetSet color =
+        m_settings.method == EdgeMethod::Colour ? target_bit(Target::Color) : 0;
+    return color | target_bit(Target::Normal) | target_bit(Target::Id);
 }
 
 render::TargetSet EdgePass::writes() const {
@@ -99,7 +104,12 @@ Result<void> EdgePass::record(render::PassContext& ctx) {
     if (!edges) {
         return edges.error();
     }
-    const gpu::ImageId reads[] = {ctx.targets.color, ctx.targets.normal, ctx.targets.id};
+    // Without Sobel the colour is not read (and may be the output itself): binding 0 gets the
+    // normal target in its place.
+    const bool colour = m_settings.method == EdgeMethod::Colour;
+    const gpu::ImageId color = colour ? ctx.targets.color : ctx.targets.normal;
+    const gpu::ImageId reads_all[] = {ctx.targets.normal, ctx.targets.id, ctx.targets.color};
+    const std::span<const gpu::ImageId> reads(reads_all, colour ? 3 : 2);
     gpu::PassDesc pass;
     pass.name = "edges";
     pass.colors[0] = {ctx.output, gpu::LoadOp::Load};
@@ -110,7 +120,7 @@ Result<void> EdgePass::record(render::PassContext& ctx) {
     cmd.bind_pipeline(*edges);
     ctx.bind_frame_set();
     const gpu::SamplerId point = ctx.renderer.point_sampler();
-    const gpu::SetWrite writes[] = {gpu::SetWrite::of_image(0, ctx.targets.color, point),
+    const gpu::SetWrite writes[] = {gpu::SetWrite::of_image(0, color, point),
                                     gpu::SetWrite::of_image(1, ctx.targets.normal, point),
                                     gpu::SetWrite::of_image(2, ctx.targets.id, point)};
     cmd.bind_transient_set(gpu::SET_PASS, writes);

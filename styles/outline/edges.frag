@@ -58,30 +58,77 @@ ivec2 clamped(ivec2 p) {
     return clamp(p, ivec2(0), g_last);
 }
 
-// Two pixels of one object lie on different surfaces: their normals differ by more than the
-// crease angle, or one lies off the other's tangent plane by more than depth_threshold of its
-// distance. The plane test keeps a flat floor seen at a grazing angle free of lines, where the
-// depth itself jumps from pixel to pixel.
-bool discontinuous(vec3 pos_c, vec3 n_c, ivec2 q) {
-    vec4 nd_q = texelFetch(u_normal, q, 0);
-    if (dot(n_c, nd_q.xyz) < pc.cos_crease) {
-        return true;
-    }
-    vec3 d = view_position(q, nd_q.w) - pos_c;
-    float off_plane = max(abs(dot(d, n_c)), abs(dot(d, nd_q.xyz)));
-    return off_plane > pc.depth_threshold * length(pos_c);
-}
-
 // Depth + normal: the coverage of the nearest discontinuity within the line's half-width h,
 // clamp(h + 1 - distance of the tap across it): 1 for pixels well inside the line, a fade at its
 // sides, so a 1 px line is two half-covered pixels instead of a dotted staircase. A pixel of an
-// object with edges takes its own width and colour; a background pixel takes those of the
-// object with edges next to it. Object boundaries are lines of the objects that ask for them.
-vec4 depth_normal_line(ivec2 p, uint id_c) {
+// object with edges takes its own width and colour (object_line); a background pixel takes those
+// of the object with edges next to it (background_line). Object boundaries are lines of the
+// objects that ask for them.
+
+// A pixel of object id_c (which asks for edges): a tap is across a line when it shows another
+// object, its normal differs by more than the crease angle, or one pixel lies off the other's
+// tangent plane by more than depth_threshold of the view distance. The plane test keeps a flat
+// floor seen at a grazing angle free of lines, where the depth itself jumps from pixel to pixel.
+// Everything per object is read once, outside the taps: on lavapipe the taps are the cost.
+// Whether tap q is across a line from pixel p (see object_line).
+bool across(ivec2 q, uint id_c, vec3 pos_c, vec3 n_c, float off_limit) {
+    vec4 nd_q = texelFetch(u_normal, q, 0);
+    vec3 d = view_position(q, nd_q.w) - pos_c;
+    float off_plane = max(abs(dot(d, n_c)), abs(dot(d, nd_q.xyz)));
+    bool other = texelFetch(u_id, q, 0).r != id_c;
+    return (dot(n_c, nd_q.xyz) < pc.cos_crease) || (off_plane > off_limit) || other;
+}
+
+vec4 object_line(ivec2 p, uint id_c) {
     vec4 nd_c = texelFetch(u_normal, p, 0);
     vec3 pos_c = view_position(p, nd_c.w);
-    float h_c = id_c != 0u ? 0.5 * line_width(id_c, nd_c.w) : 0.0;
-    float h_most = id_c != 0u ? h_c : 0.5 * pc.max_width; // bounds every tap's coverage
+    float off_limit = pc.depth_threshold * length(pos_c);
+    float h = 0.5 * line_width(id_c, nd_c.w);
+    float best = 0.0;
+    if (pc.radius == 1) {
+        // Lines up to 2 px (the default): the 4 neighbours at distance 1 only (the diagonals add
+        // at most 0.59 coverage and double the taps, which are the cost on lavapipe).
+        bool any = across(clamped(p + ivec2(1, 0)), id_c, pos_c, nd_c.xyz, off_limit);
+        any = across(clamped(p + ivec2(-1, 0)), id_c, pos_c, nd_c.xyz, off_limit) || any;
+        any = across(clamped(p + ivec2(0, 1)), id_c, pos_c, nd_c.xyz, off_limit) || any;
+        any = across(clamped(p + ivec2(0, -1)), id_c, pos_c, nd_c.xyz, off_limit) || any;
+        best = any ? clamp(h, 0.0, 1.0) : 0.0;
+    } else {
+        for (int y = -pc.radius; y <= pc.radius; ++y) {
+            for (int x = -pc.radius; x <= pc.radius; ++x) {
+                float coverage = clamp(h + 1.0 - length(vec2(x, y)), 0.0, 1.0);
+                if ((x != 0 || y != 0) && coverage > best &&
+                    across(clamped(p + ivec2(x, y)), id_c, pos_c, nd_c.xyz, off_limit)) {
+                    best = coverage;
+                }
+            }
+        }
+    }
+    return vec4(objects[id_c - 1u].outline.rgb, best);
+}
+
+// A background pixel: the outer half of the silhouette line of a neighbouring object with edges.
+vec4 background_line(ivec2 p) {
+    if (pc.radius == 1) {
+        // Lines up to 2 px: the 4 neighbours at distance 1, the first that asks for edges.
+        const ivec2 CROSS[4] = ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1));
+        ivec2 at = p;
+        uint owner = 0u;
+        for (int i = 0; i < 4; ++i) {
+            ivec2 q = clamped(p + CROSS[i]);
+            uint id_q = texelFetch(u_id, q, 0).r;
+            if (owner == 0u && wants_edges(id_q)) {
+                owner = id_q;
+                at = q;
+            }
+        }
+        if (owner == 0u) {
+            return vec4(0.0);
+        }
+        float h = 0.5 * line_width(owner, texelFetch(u_normal, at, 0).w);
+        return vec4(objects[owner - 1u].outline.rgb, clamp(h, 0.0, 1.0));
+    }
+    float h_most = 0.5 * pc.max_width; // bounds every tap's coverage
     float best = 0.0;
     uint owner_best = 0u;
     for (int y = -pc.radius; y <= pc.radius; ++y) {
@@ -92,22 +139,22 @@ vec4 depth_normal_line(ivec2 p, uint id_c) {
             }
             ivec2 q = clamped(p + ivec2(x, y));
             uint id_q = texelFetch(u_id, q, 0).r;
-            uint owner = id_c != 0u ? id_c : id_q;
-            if (!wants_edges(owner)) {
+            if (!wants_edges(id_q)) {
                 continue;
             }
-            float h = id_c != 0u ? h_c : 0.5 * line_width(owner, texelFetch(u_normal, q, 0).w);
+            float h = 0.5 * line_width(id_q, texelFetch(u_normal, q, 0).w);
             float coverage = clamp(h + 1.0 - dist, 0.0, 1.0);
-            if (coverage <= best) {
-                continue;
-            }
-            if (id_q != id_c || discontinuous(pos_c, nd_c.xyz, q)) {
+            if (coverage > best) {
                 best = coverage;
-                owner_best = owner;
+                owner_best = id_q;
             }
         }
     }
     return vec4(owner_best != 0u ? objects[owner_best - 1u].outline.rgb : vec3(0.0), best);
+}
+
+vec4 depth_normal_line(ivec2 p, uint id_c) {
+    return id_c != 0u ? object_line(p, id_c) : background_line(p);
 }
 
 float luminance(ivec2 p) {

@@ -149,6 +149,7 @@ TEST_F(MaskTest, PassesAndTargetsOnlyForWhatVisibleObjectsAskFor) {
     EXPECT_FALSE(running("edges"));
     EXPECT_EQ(plan.scene_targets, 0u) << "no normal or id target without edges";
     EXPECT_FALSE(plan.depth_read);
+    const bool direct_plain = plan.direct_output;
 
     m_app->world().emplace<scene::Outline>(m_cube,
                                            test::outline(scene::OutlineMethod::Hull, 2.0f, GREEN));
@@ -164,6 +165,12 @@ TEST_F(MaskTest, PassesAndTargetsOnlyForWhatVisibleObjectsAskFor) {
     EXPECT_TRUE(running("hull"));
     EXPECT_TRUE(running("edges"));
     EXPECT_EQ(plan.scene_targets, render::TARGET_NORMAL | render::TARGET_ID);
+    EXPECT_FALSE(plan.direct_output) << "the hull loads the scene colour";
+    m_app->world().patch<scene::Outline>(m_cube).method = scene::OutlineMethod::Edges;
+    frame();
+    EXPECT_TRUE(running("edges"));
+    EXPECT_EQ(plan.direct_output, direct_plain)
+        << "depth + normal edges do not read the colour: the scene may still draw into the output";
     EXPECT_EQ(m_app->device().pipelines_created(), created)
         << "switching outlines at run time compiles nothing";
 
@@ -179,6 +186,7 @@ TEST_F(MaskTest, PassesAndTargetsOnlyForWhatVisibleObjectsAskFor) {
         styles::EdgeSettings{.method = styles::EdgeMethod::Colour});
     const test::RgbaImage colour = frame("mask-colour-edges");
     EXPECT_TRUE(running("edges"));
+    EXPECT_FALSE(plan.direct_output) << "Sobel samples the scene colour";
     std::size_t changed = 0;
     for (int y = 0; y < colour.height; ++y) {
         for (int x = 0; x < colour.width; ++x) {

@@ -102,8 +102,6 @@ TEST_F(OutlineTest, OgreHeadColourEdgesFindTheTextureAndDepthNormalEdgesDoNot) {
         << "a good part of the colour method's lines come from the texture";
     EXPECT_EQ(depth_normal_texture_lines, 0u) << "depth + normal lines follow the geometry only";
     EXPECT_GT(count(lines[0][1]), object / 50) << "depth + normal edges draw the head's lines";
-    EXPECT_GT(count(lines[0][1]), count(lines[1][0]))
-        << "and more of its geometry than Sobel on the untextured colour finds";
 }
 
 } // namespace

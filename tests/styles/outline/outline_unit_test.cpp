@@ -37,9 +37,23 @@ TEST(OutlinePasses, ReadAndWriteWhatTheFramePlanNeeds) {
     EXPECT_EQ(hull.reads(), target_bit(Target::Color) | target_bit(Target::Depth))
         << "the hull loads colour and depth; it needs no normal or id target of its own";
     EXPECT_NE(hull.writes() & target_bit(Target::Id), 0u) << "it writes ids like any object";
+    EXPECT_EQ(edges.reads(), target_bit(Target::Normal) | target_bit(Target::Id))
+        << "depth + normal edges do not sample the colour (the scene may draw into the output)";
+    EXPECT_EQ(edges.writes(), target_bit(Target::Output)) << "lines go over the composite";
+}
+
+TEST(OutlinePasses, SobelEdgesReadTheColourToo) {
+    styles::EdgePass edges;
+    ecs::World world;
+    world.set_resource<styles::EdgeSettings>(
+        styles::EdgeSettings{.method = styles::EdgeMethod::Colour});
+    render::FrameScene frame = frame_with({render::OUTLINE_EDGES});
+    ASSERT_TRUE(edges.prepare(&world, frame));
     EXPECT_EQ(edges.reads(),
               target_bit(Target::Color) | target_bit(Target::Normal) | target_bit(Target::Id));
-    EXPECT_EQ(edges.writes(), target_bit(Target::Output)) << "lines go over the composite";
+    world.set_resource<styles::EdgeSettings>(styles::EdgeSettings{});
+    ASSERT_TRUE(edges.prepare(&world, frame));
+    EXPECT_EQ(edges.reads() & target_bit(Target::Color), 0u);
 }
 
 TEST(OutlinePasses, RunOnlyForObjectsThatAskForThem) {
