@@ -7,6 +7,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <deque>
@@ -100,6 +101,37 @@ scene::Light light_from(const tinygltf::Light& l) {
     return out;
 }
 
+// A parsed JSON value back as JSON; nesting is bounded by the depth scan before parsing.
+nlohmann::json to_json(const tinygltf::Value& v) {
+    if (v.IsObject()) {
+        nlohmann::json out = nlohmann::json::object();
+        for (const std::string& key : v.Keys()) {
+            out[key] = to_json(v.Get(key));
+        }
+        return out;
+    }
+    if (v.IsArray()) {
+        nlohmann::json out = nlohmann::json::array();
+        for (std::size_t i = 0; i < v.ArrayLen(); ++i) {
+            out.push_back(to_json(v.Get(static_cast<int>(i))));
+        }
+        return out;
+    }
+    if (v.IsBool()) {
+        return v.Get<bool>();
+    }
+    if (v.IsInt()) {
+        return v.Get<int>();
+    }
+    if (v.IsNumber()) {
+        return v.GetNumberAsDouble();
+    }
+    if (v.IsString()) {
+        return v.Get<std::string>();
+    }
+    return nullptr;
+}
+
 void grow_bounds(const scene::MeshData& mesh, const glm::mat4& world, bool& any, glm::vec3& lo,
                  glm::vec3& hi) {
     for (int corner = 0; corner < 8; ++corner) {
@@ -138,6 +170,11 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         node.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
         node.transform = node_transform(src, path, diag);
         node.camera = src.camera;
+        if (src.extras.Type() != tinygltf::NULL_TYPE) {
+            // Invalid UTF-8 in a string is replaced, never thrown on (the file is untrusted).
+            node.extras =
+                to_json(src.extras).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        }
         if (const int light = node_light(src); light >= 0) {
             node.light = light_index[static_cast<std::size_t>(light)];
         }

@@ -144,4 +144,22 @@ TEST_F(Extras, BadValuesAreErrorsWithTheirPath) {
     }
 }
 
+TEST_F(Extras, EachNodeKeepsItsOwnExtrasAsJsonText) {
+    // Keys that are not Inkwell's stay readable for the application (the game's collide and
+    // spawn); only the node's own extras, nothing inherited.
+    Result<Model> model = load({{"collide", false}, {"inkwell", {{"style", "cel-hsl"}}}},
+                               {{"spawn", true}, {"note", "caf\xc3\xa9"}, {"n", 2.5}});
+    ASSERT_TRUE(model) << model.error().message;
+    ASSERT_EQ(model->nodes.size(), 3u);
+    const json root = json::parse(model->nodes[0].extras);
+    EXPECT_EQ(root["collide"], false);
+    EXPECT_EQ(root["inkwell"]["style"], "cel-hsl");
+    const json child = json::parse(model->nodes[1].extras);
+    EXPECT_EQ(child["spawn"], true);
+    EXPECT_EQ(child["note"], "caf\xc3\xa9");
+    EXPECT_DOUBLE_EQ(child["n"].get<double>(), 2.5);
+    EXPECT_FALSE(child.contains("collide")) << "extras are not inherited";
+    EXPECT_EQ(model->nodes[2].extras, "") << "no extras: empty text";
+}
+
 } // namespace

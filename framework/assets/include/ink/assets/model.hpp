@@ -34,6 +34,9 @@ struct Node {
     std::optional<scene::Style> style;
     /// Effective outline from `extras.inkwell.outline`, inherited the same way.
     std::optional<scene::Outline> outline;
+    /// The node's own `extras` as compact JSON text ("" when it has none), for keys that are
+    /// the application's rather than Inkwell's (the sample game's `collide` and `spawn`).
+    std::string extras;
 };
 
 /// A glTF scene: the nodes at its roots.
