@@ -17,13 +17,16 @@ void on_error(int code, const char* text) {
     log::debug("platform", "glfw error {}: {}", code, g_last_error);
 }
 
+// Stands for GLFW_MOUSE_BUTTON_LEFT in KEY_CODES (mouse buttons are read apart from keys).
+constexpr int MOUSE_LEFT = -1;
+
 constexpr int KEY_CODES[static_cast<std::size_t>(Key::Count)] = {
     GLFW_KEY_W,    GLFW_KEY_A,     GLFW_KEY_S,          GLFW_KEY_D,      GLFW_KEY_Q,
     GLFW_KEY_E,    GLFW_KEY_SPACE, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_ESCAPE, GLFW_KEY_F1,
     GLFW_KEY_F2,   GLFW_KEY_F3,    GLFW_KEY_TAB,        GLFW_KEY_UP,     GLFW_KEY_DOWN,
     GLFW_KEY_LEFT, GLFW_KEY_RIGHT, GLFW_KEY_1,          GLFW_KEY_2,      GLFW_KEY_3,
     GLFW_KEY_4,    GLFW_KEY_5,     GLFW_KEY_6,          GLFW_KEY_7,      GLFW_KEY_8,
-    GLFW_KEY_9};
+    GLFW_KEY_9,    GLFW_KEY_0,     GLFW_KEY_H,          GLFW_KEY_O,      MOUSE_LEFT};
 
 GLFWwindow* glfw(void* w) {
     return static_cast<GLFWwindow*>(w);
@@ -84,7 +87,9 @@ void Window::poll() {
     glfwPollEvents();
     GLFWwindow* w = glfw(m_window);
     for (std::size_t i = 0; i < std::size(KEY_CODES); ++i) {
-        const bool down = glfwGetKey(w, KEY_CODES[i]) == GLFW_PRESS;
+        const bool down = KEY_CODES[i] == MOUSE_LEFT
+                              ? glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS
+                              : glfwGetKey(w, KEY_CODES[i]) == GLFW_PRESS;
         m_input.pressed[i] = down && !m_input.down[i];
         m_input.down[i] = down;
     }

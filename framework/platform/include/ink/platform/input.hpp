@@ -36,6 +36,10 @@ enum class Key : std::uint8_t {
     Num7,
     Num8,
     Num9,
+    Num0,
+    H,
+    O,
+    MouseLeft, ///< the left mouse button
     Count
 };
 
