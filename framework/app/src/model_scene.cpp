@@ -35,26 +35,31 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     if (!model) {
         return model.error();
     }
+    return add_model(app, *model, path);
+}
+
+Result<LevelInfo> add_model(App& app, const assets::Model& model,
+                            const std::filesystem::path& path) {
     render::Renderer& renderer = app.renderer();
     LevelInfo info;
     info.name = path.stem().string();
-    info.warnings = model->warnings;
+    info.warnings = model.warnings;
 
     // One texture per (image, sampler) pair the materials use.
     std::vector<std::pair<std::pair<std::int32_t, scene::SamplerData>, TextureHandle>> textures;
     std::vector<MaterialHandle> materials;
-    materials.reserve(model->materials.size());
-    for (const scene::MaterialData& m : model->materials) {
+    materials.reserve(model.materials.size());
+    for (const scene::MaterialData& m : model.materials) {
         TextureHandle texture;
         const std::int32_t image = m.base_color_image;
-        if (image >= 0 && static_cast<std::size_t>(image) < model->images.size()) {
+        if (image >= 0 && static_cast<std::size_t>(image) < model.images.size()) {
             auto found = std::find_if(textures.begin(), textures.end(), [&](const auto& t) {
                 return t.first.first == image && same_sampler(t.first.second, m.sampler);
             });
             if (found != textures.end()) {
                 texture = found->second;
             } else {
-                auto uploaded = renderer.add_texture(model->images[static_cast<std::size_t>(image)],
+                auto uploaded = renderer.add_texture(model.images[static_cast<std::size_t>(image)],
                                                      true, m.sampler);
                 if (!uploaded) {
                     return uploaded.error();
@@ -70,8 +75,8 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
         materials.push_back(*handle);
     }
     std::vector<MeshHandle> meshes;
-    meshes.reserve(model->meshes.size());
-    for (const scene::MeshData& mesh : model->meshes) {
+    meshes.reserve(model.meshes.size());
+    for (const scene::MeshData& mesh : model.meshes) {
         if (mesh.vertices.empty() || mesh.indices.empty()) {
             meshes.push_back(MeshHandle{}); // nothing to draw; import skips invalid handles
             continue;
@@ -83,15 +88,15 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
         meshes.push_back(*handle);
     }
     assets::ModelHandles handles{meshes, materials, renderer.default_material()};
-    auto imported = assets::import_scene(app.world(), *model, handles);
+    auto imported = assets::import_scene(app.world(), model, handles);
     if (!imported) {
         return imported.error();
     }
     info.entities = scene::subtree(app.world(), imported->root);
-    info.triangles = model->triangle_count;
+    info.triangles = model.triangle_count;
     info.has_camera = imported->camera != ecs::NULL_ENTITY;
-    info.camera_target = (model->bounds_min + model->bounds_max) * 0.5f;
-    if (model->triangle_count == 0) {
+    info.camera_target = (model.bounds_min + model.bounds_max) * 0.5f;
+    if (model.triangle_count == 0) {
         info.warnings.push_back(path.filename().string() +
                                 ": the scene draws nothing; rendering the background");
     }

@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+namespace ink::assets {
+struct Model;
+}
+
 namespace ink::app {
 
 class App;
@@ -35,6 +39,11 @@ Result<LevelInfo> load_level(App& app, const std::filesystem::path& path);
 /// (nodes, cameras, KHR_lights_punctual lights, per-node Inkwell styles from extras).
 /// A scene with nothing to draw loads, with a warning.
 Result<LevelInfo> load_model(App& app, const std::filesystem::path& path);
+
+/// load_model for a model already loaded by assets::load_gltf from `path` (an application that
+/// also reads the Model itself, as the game reads collision meshes and extras, loads it once).
+Result<LevelInfo> add_model(App& app, const assets::Model& model,
+                            const std::filesystem::path& path);
 
 /// load_level for .json, load_model for .gltf / .glb; other extensions are an error.
 Result<LevelInfo> load_scene_file(App& app, const std::filesystem::path& path);
