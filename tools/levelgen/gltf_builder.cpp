@@ -178,13 +178,21 @@ nlohmann::json GltfBuilder::document(const std::string& bin_uri) const {
         {"asset", {{"version", "2.0"}, {"generator", "inkwell-levelgen"}}},
         {"scene", 0},
         {"scenes", {{{"name", "level"}, {"nodes", roots}}}},
-        {"nodes", m_nodes},
-        {"meshes", m_meshes},
-        {"materials", m_materials},
-        {"accessors", m_accessors},
-        {"bufferViews", m_views},
-        {"buffers", {{{"uri", bin_uri}, {"byteLength", m_bin.size()}}}},
     };
+    // glTF forbids empty arrays: only what the level has.
+    const std::pair<const char*, const nlohmann::json*> arrays[] = {{"nodes", &m_nodes},
+                                                                    {"meshes", &m_meshes},
+                                                                    {"materials", &m_materials},
+                                                                    {"accessors", &m_accessors},
+                                                                    {"bufferViews", &m_views}};
+    for (const auto& [key, array] : arrays) {
+        if (!array->empty()) {
+            doc[key] = *array;
+        }
+    }
+    if (!m_bin.empty()) {
+        doc["buffers"] = {{{"uri", bin_uri}, {"byteLength", m_bin.size()}}};
+    }
     if (!m_lights.empty()) {
         doc["extensionsUsed"] = {"KHR_lights_punctual"};
         doc["extensions"] = {{"KHR_lights_punctual", {{"lights", m_lights}}}};
@@ -196,6 +204,9 @@ Result<void> GltfBuilder::write(const std::filesystem::path& path) const {
     const std::string bin_name = path.stem().string() + ".bin";
     const std::string text = document(bin_name).dump(1) + "\n";
     INK_TRY(write_bytes(path, text.data(), text.size()));
+    if (m_bin.empty()) {
+        return {};
+    }
     return write_bytes(path.parent_path() / bin_name, m_bin.data(), m_bin.size());
 }
 

@@ -1,0 +1,263 @@
+// The game with the App: a window (or an offscreen target), the level drawn with its looks, the
+// player's camera, the keys, the HUD.
+#include "game.hpp"
+#include "simulation.hpp"
+#include "style_override.hpp"
+
+#include <ink/app/app.hpp>
+#include <ink/app/level.hpp>
+#include <ink/core/log.hpp>
+#include <ink/platform/window.hpp>
+#include <ink/scene/hierarchy.hpp>
+#include <ink/tools/cli.hpp>
+#include <ink/tools/image_file.hpp>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <unordered_map>
+
+namespace ink::game {
+namespace {
+
+constexpr const char* TOOL = "inkwell-game";
+constexpr float MOUSE_DEGREES_PER_PIXEL = 0.1f;
+
+using platform::Key;
+
+// O: every Outline off, then each back to what the level said.
+class OutlineToggle {
+  public:
+    void toggle(ecs::World& world) {
+        m_on = !m_on;
+        if (!m_on) {
+            m_own.clear();
+        }
+        world.view<scene::Outline>().each([&](ecs::Entity e, scene::Outline& o) {
+            if (!m_on) {
+                m_own[e.index()] = o.enabled;
+                o.enabled = false;
+            } else if (const auto it = m_own.find(e.index()); it != m_own.end()) {
+                o.enabled = it->second;
+            }
+        });
+    }
+    [[nodiscard]] bool on() const { return m_on; }
+
+  private:
+    bool m_on = true;
+    std::unordered_map<std::uint32_t, bool> m_own;
+};
+
+// Everything the player system reads and writes; outlives the App that runs the system.
+struct GameState {
+    Simulation* sim = nullptr;
+    app::App* app = nullptr;
+    ecs::Entity camera = ecs::NULL_ENTITY;
+    StyleOverride looks;
+    OutlineToggle outlines;
+    glm::vec3 previous_eye{0.0f};
+    bool paused = false; ///< draw without stepping (the screenshot frame)
+    bool mouse_captured = false;
+};
+
+void capture_mouse(GameState& g, bool capture) {
+    if (platform::Window* w = g.app->window()) {
+        w->capture_mouse(capture);
+    }
+    g.mouse_captured = capture;
+}
+
+// The keys that change what is shown, and Esc; a window only.
+void handle_view_keys(GameState& g, ecs::World& world, platform::InputState& in) {
+    const Key digits[] = {Key::Num0, Key::Num1, Key::Num2, Key::Num3,
+                          Key::Num4, Key::Num5, Key::Num6};
+    for (int d = 0; d < 7; ++d) {
+        if (in.was_pressed(digits[d])) {
+            if (const std::optional<int> choice = style_choice_of_key(d)) {
+                g.looks.apply(world, g.app->styles(), *choice);
+                if (g.app->hud() != nullptr) {
+                    g.app->hud()->set_styles(g.looks.styles_in_use(world));
+                }
+            }
+        }
+    }
+    if (in.was_pressed(Key::O)) {
+        g.outlines.toggle(world);
+    }
+    if (in.was_pressed(Key::H) && g.app->hud() != nullptr) {
+        g.app->hud()->toggle();
+    }
+    if (in.was_pressed(Key::Escape)) {
+        if (g.mouse_captured) {
+            capture_mouse(g, false); // the first Esc frees the cursor
+        } else {
+            in.quit_requested = true; // the second quits
+        }
+    } else if (in.was_pressed(Key::MouseLeft) && !g.mouse_captured) {
+        capture_mouse(g, true);
+    }
+}
+
+void handle_window_events(GameState& g, const std::vector<ScriptEvent>& events) {
+    platform::Window* w = g.app->window();
+    for (const ScriptEvent& e : events) {
+        if (w == nullptr) {
+            continue; // headless: there is no window to resize or minimise
+        }
+        if (e.action == ScriptAction::Resize) {
+            w->set_size(static_cast<std::uint32_t>(e.a), static_cast<std::uint32_t>(e.b));
+        } else if (e.action == ScriptAction::Minimize) {
+            w->minimize();
+        } else if (e.action == ScriptAction::Restore) {
+            w->restore();
+        }
+    }
+}
+
+// The Update system: input, fixed steps, the camera.
+void player_system(GameState& g, ecs::World& world) {
+    Simulation& sim = *g.sim;
+    platform::InputState& in = world.resource<platform::InputState>();
+    const app::Time& time = world.resource<app::Time>();
+    float alpha = 1.0f;
+    if (!g.paused && sim.scripted()) {
+        // Scripted: exactly one fixed step per frame, whatever the frame took.
+        handle_window_events(g, sim.apply_due_events());
+        g.previous_eye = sim.player().eye();
+        sim.step();
+    } else if (!g.paused) {
+        handle_view_keys(g, world, in);
+        HeldKeys& keys = sim.keys();
+        keys.down = {in.is_down(Key::W), in.is_down(Key::A),     in.is_down(Key::S),
+                     in.is_down(Key::D), in.is_down(Key::Space), in.is_down(Key::LeftShift)};
+        if (g.mouse_captured) {
+            sim.player().look(-in.mouse_delta.x * MOUSE_DEGREES_PER_PIXEL,
+                              -in.mouse_delta.y * MOUSE_DEGREES_PER_PIXEL);
+        }
+        for (int i = 0; i < time.fixed_steps; ++i) {
+            g.previous_eye = sim.player().eye();
+            sim.step();
+        }
+        alpha = static_cast<float>(time.alpha);
+    }
+    // Between the last two steps by the fixed step's leftover (smooth at any frame rate); the
+    // view turns at once.
+    const ControllerState& s = sim.player().state();
+    scene::Transform& t = world.patch<scene::Transform>(g.camera);
+    t.translation =
+        sim.scripted() ? sim.player().eye() : glm::mix(g.previous_eye, sim.player().eye(), alpha);
+    t.rotation = glm::angleAxis(glm::radians(s.yaw_deg), glm::vec3(0.0f, 1.0f, 0.0f)) *
+                 glm::angleAxis(glm::radians(s.pitch_deg), glm::vec3(1.0f, 0.0f, 0.0f));
+}
+
+ecs::Entity make_camera(ecs::World& world) {
+    // The level's own cameras stay, switched off: the player's eye is the view.
+    world.view<scene::Camera>().each([](scene::Camera& c) { c.active = false; });
+    const ecs::Entity e = world.create();
+    world.emplace<scene::Name>(e, scene::Name{"player camera"});
+    world.emplace<scene::Transform>(e);
+    world.emplace<scene::WorldTransform>(e);
+    scene::Camera camera;
+    camera.yfov = glm::radians(65.0f);
+    camera.znear = 0.05f;
+    camera.zfar = 400.0f;
+    world.emplace<scene::Camera>(e, camera);
+    return e;
+}
+
+} // namespace
+
+int run_with_app(const GameOptions& options, GameInputs& inputs) {
+    GameState g; // before the App: the App's schedule refers to it
+    app::AppOptions app_options;
+    app_options.title =
+        "inkwell-game - " + std::filesystem::path(inputs.level_path).stem().string();
+    app_options.windowed = !options.headless;
+    app_options.size = {options.width, options.height};
+    app_options.validate = options.validate;
+    app_options.device = options.device;
+    app_options.hud = true;
+    auto created = app::App::create(app_options);
+    if (!created) {
+        return tools::fail(TOOL, created.error().message, created.error().exit_code());
+    }
+    app::App& app = **created;
+    g.app = &app;
+    if (app.hud() != nullptr) {
+        app.hud()->enabled = options.hud;
+    }
+    auto level = app::add_model(app, inputs.model, inputs.level_path);
+    if (!level) {
+        return tools::fail(TOOL, level.error().message, level.error().exit_code());
+    }
+    ecs::World& world = app.world();
+    g.camera = make_camera(world);
+    g.looks.capture(world, app.styles());
+    if (app.hud() != nullptr) {
+        app.hud()->set_styles(g.looks.styles_in_use(world));
+    }
+
+    Simulation sim(inputs.geometry, player_settings(), 1.0 / app.options().fixed_hz);
+    g.sim = &sim;
+    if (inputs.script) {
+        sim.set_script(*inputs.script);
+    }
+    if (!options.trace.empty()) {
+        auto trace = TraceWriter::open(options.trace);
+        if (!trace) {
+            return tools::fail(TOOL, trace.error().message, trace.error().exit_code());
+        }
+        sim.set_trace(std::move(*trace));
+    }
+    g.previous_eye = sim.player().eye();
+    app.schedule().add_system(ecs::Stage::Update, "player",
+                              [&g](ecs::World& w) { player_system(g, w); });
+    if (auto prepared = app.prepare(); !prepared) {
+        return tools::fail(TOOL, prepared.error().message, prepared.error().exit_code());
+    }
+    if (app.window() != nullptr && !sim.scripted()) {
+        capture_mouse(g, true);
+    }
+
+    for (std::uint64_t frame = 0; options.frames == 0 || frame < options.frames; ++frame) {
+        if (sim.script_finished()) {
+            break;
+        }
+        auto more = app.frame();
+        if (!more) {
+            return tools::fail(TOOL, more.error().message, more.error().exit_code());
+        }
+        if (!*more) {
+            break; // the window closed, or Esc twice
+        }
+    }
+    if (!options.screenshot.empty() && app.offscreen() != nullptr) {
+        // One more frame of the final state, read back.
+        g.paused = true;
+        app.offscreen()->request_readback();
+        if (auto f = app.frame(); !f) {
+            return tools::fail(TOOL, f.error().message, f.error().exit_code());
+        }
+        app.device().wait_idle();
+        auto image = app.offscreen()->take_readback();
+        if (!image) {
+            return tools::fail(TOOL, "the screenshot was not read back", 1);
+        }
+        if (auto w = tools::write_image_file(options.screenshot, *image); !w) {
+            return tools::fail(TOOL, w.error().message, w.error().exit_code());
+        }
+    }
+    app.device().wait_idle();
+    if (auto done = sim.finish(); !done) {
+        return tools::fail(TOOL, done.error().message, done.error().exit_code());
+    }
+    if (options.validate && app.device().validation_messages() > 0) {
+        return tools::fail(TOOL,
+                           std::to_string(app.device().validation_messages()) +
+                               " validation messages (see above)",
+                           1);
+    }
+    return 0;
+}
+
+} // namespace ink::game
