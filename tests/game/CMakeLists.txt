@@ -6,3 +6,17 @@ ink_add_test(game_tests
     LIBS ink::game ink::levelgen ink::styles
     LABELS unit
     TIMEOUT 300)
+
+ink_add_test(game_tool_tests
+    SOURCES game_tool_test.cpp
+    LIBS ink::game_sim ink::levelgen ink::test_corpus PkgConfig::OIIO
+    LABELS tool
+    TIMEOUT 600)
+add_dependencies(game_tool_tests inkwell-game inkwell-levelgen)
+
+ink_add_test(game_window_tests
+    SOURCES game_window_test.cpp
+    LIBS ink::platform ink::test_corpus
+    LABELS window
+    TIMEOUT 300)
+add_dependencies(game_window_tests inkwell-game)
