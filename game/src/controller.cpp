@@ -64,6 +64,11 @@ glm::vec3 CharacterController::forward() const {
     return {-std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
 }
 
+glm::quat CharacterController::view_rotation() const {
+    return glm::angleAxis(glm::radians(m_state.yaw_deg), glm::vec3(0.0f, 1.0f, 0.0f)) *
+           glm::angleAxis(glm::radians(m_state.pitch_deg), glm::vec3(1.0f, 0.0f, 0.0f));
+}
+
 bool CharacterController::walkable(const glm::vec3& normal) const {
     return normal.y >= m_min_ground_y;
 }

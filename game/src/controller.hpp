@@ -7,10 +7,14 @@
 #include "collision_world.hpp"
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <optional>
 
 namespace ink::game {
+
+/// Vertical field of view of the player's camera (the game's and the capture's walk).
+inline constexpr float PLAYER_FOV_DEG = 65.0f;
 
 /// Tuning of the controller (metres, seconds, degrees).
 struct ControllerSettings {
@@ -62,6 +66,8 @@ class CharacterController {
     [[nodiscard]] glm::vec3 eye() const;
     /// Unit view direction from yaw and pitch.
     [[nodiscard]] glm::vec3 forward() const;
+    /// The view's rotation: a camera with it looks along forward() (down its -Z axis).
+    [[nodiscard]] glm::quat view_rotation() const;
     /// Puts the player somewhere (tests); velocity cleared, ground found on the next step.
     void teleport(const glm::vec3& feet);
 

@@ -158,7 +158,7 @@ ecs::Entity make_camera(ecs::World& world) {
     world.emplace<scene::Transform>(e);
     world.emplace<scene::WorldTransform>(e);
     scene::Camera camera;
-    camera.yfov = glm::radians(65.0f);
+    camera.yfov = glm::radians(PLAYER_FOV_DEG);
     camera.znear = 0.05f;
     camera.zfar = 400.0f;
     world.emplace<scene::Camera>(e, camera);

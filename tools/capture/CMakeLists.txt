@@ -9,10 +9,12 @@ add_library(ink_capture STATIC
     report_html.cpp
     report_json.cpp
     statistics.cpp
-    svg_charts.cpp)
+    svg_charts.cpp
+    walk.cpp)
 add_library(ink::capture ALIAS ink_capture)
 target_include_directories(ink_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ink_capture PUBLIC ink::app ink::timing ink::tools_common
+# The walk through a level is the sample game's simulation (its controller and input scripts).
+target_link_libraries(ink_capture PUBLIC ink::app ink::timing ink::tools_common ink::game_sim
                                          nlohmann_json::nlohmann_json)
 ink_target_warnings(ink_capture)
 

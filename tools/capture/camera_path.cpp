@@ -36,7 +36,31 @@ CameraPath make_orbit(const glm::vec3& eye, const glm::vec3& target, std::uint32
     return path;
 }
 
+CameraPath make_walk(std::vector<scene::Transform> eyes, std::uint32_t period, std::uint32_t seed) {
+    CameraPath path;
+    path.period = std::max<std::uint32_t>(period, 1);
+    path.phase = orbit_phase(seed);
+    path.walk = std::move(eyes);
+    const double turn = static_cast<double>(path.phase) / (2.0 * std::numbers::pi);
+    path.walk_offset = static_cast<std::uint32_t>(turn * static_cast<double>(path.walk.size()));
+    return path;
+}
+
+namespace {
+
+// The walk step frame `frame` shows.
+std::size_t walk_step(const CameraPath& path, std::uint32_t frame) {
+    const std::uint64_t n = path.walk.size();
+    const std::uint64_t along = std::uint64_t{frame % path.period} * n / path.period;
+    return static_cast<std::size_t>((along + path.walk_offset) % n);
+}
+
+} // namespace
+
 glm::vec3 eye_at(const CameraPath& path, std::uint32_t frame) {
+    if (!path.walk.empty()) {
+        return path.walk[walk_step(path, frame)].translation;
+    }
     // Angle from the frame index modulo the period in double: the same view for the same index
     // on every segment, style and run.
     const double turn = static_cast<double>(frame % path.period) / static_cast<double>(path.period);
@@ -48,6 +72,9 @@ glm::vec3 eye_at(const CameraPath& path, std::uint32_t frame) {
 }
 
 scene::Transform camera_transform(const CameraPath& path, std::uint32_t frame) {
+    if (!path.walk.empty()) {
+        return path.walk[walk_step(path, frame)];
+    }
     const glm::vec3 eye = eye_at(path, frame);
     const glm::mat4 world = render::look_at_world(eye, path.target);
     scene::Transform t;

@@ -1,7 +1,8 @@
 #pragma once
-// The capture's camera: an orbit about the vertical axis through the level camera's target, at
-// the level camera's distance and height, one turn per `period` frames. Frame i of every style
-// sees the same view; the seed only shifts where on the orbit frame 0 lies.
+// The capture's camera: a scripted walk through the level (the game's controller playing a walk
+// script, sampled evenly over `period` frames), or an orbit about the vertical axis through the
+// level camera's target, at its distance and height, one turn per `period` frames. Frame i of
+// every style sees the same view; the seed only shifts where on the path frame 0 lies.
 
 #include "capture_types.hpp"
 
@@ -18,6 +19,10 @@ float orbit_phase(std::uint32_t seed);
 /// An orbit through `eye` around `target`, one turn per `period` (>= 1) frames.
 CameraPath make_orbit(const glm::vec3& eye, const glm::vec3& target, std::uint32_t period,
                       std::uint32_t seed);
+
+/// A walk through `eyes` (the eye after each step of a walk script), sampled evenly over
+/// `period` (>= 1) frames; the seed moves frame 0 along it (seed 0: the walk's start).
+CameraPath make_walk(std::vector<scene::Transform> eyes, std::uint32_t period, std::uint32_t seed);
 
 /// Where the eye is on frame `frame` of the path.
 glm::vec3 eye_at(const CameraPath& path, std::uint32_t frame);

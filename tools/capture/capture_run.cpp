@@ -2,10 +2,13 @@
 
 #include "camera_path.hpp"
 #include "statistics.hpp"
+#include "walk.hpp"
 
 #include <ink/app/app.hpp>
 #include <ink/app/level.hpp>
+#include <ink/assets/gltf_loader.hpp>
 #include <ink/core/malloc_tuning.hpp>
+#include <ink/core/paths.hpp>
 #include <ink/render/camera.hpp>
 #include <ink/scene/components.hpp>
 #include <ink/scene/hierarchy.hpp>
@@ -14,6 +17,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <controller.hpp>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -104,6 +109,10 @@ std::int64_t median_of(const std::vector<FrameRecord>& frames, std::size_t first
 
 } // namespace
 
+std::filesystem::path default_scene() {
+    return asset_dir() / "levels" / "courtyard.gltf";
+}
+
 Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::string>& styles,
                                   Progress& progress, const std::atomic<bool>& stop) {
     CaptureResult result;
@@ -137,8 +146,39 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     }
 
     const std::filesystem::path scene_path =
-        opt.scene.empty() ? app::default_level_path() : std::filesystem::path(opt.scene);
-    auto level = app::load_scene_file(app, scene_path);
+        opt.scene.empty() ? default_scene() : std::filesystem::path(opt.scene);
+    std::string ext = scene_path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool gltf = ext == ".gltf" || ext == ".glb";
+    if (!gltf && !opt.walk.empty() && opt.walk != "orbit") {
+        return error(ErrorKind::InvalidInput,
+                     "--walk " + opt.walk + ": walks need a glTF level with a spawn point");
+    }
+    std::vector<scene::Transform> walk;
+    std::filesystem::path walk_file;
+    Result<app::LevelInfo> level = error(ErrorKind::Internal, "no level loaded");
+    if (gltf) {
+        // Loaded once, for drawing and, with a walk, for the walk's collision.
+        auto model = assets::load_gltf(scene_path);
+        if (!model) {
+            return model.error();
+        }
+        if (opt.walk != "orbit") {
+            walk_file =
+                opt.walk.empty() ? walk_beside(scene_path) : std::filesystem::path(opt.walk);
+        }
+        if (!walk_file.empty()) {
+            auto eyes = simulate_walk(*model, scene_path.filename().string(), walk_file);
+            if (!eyes) {
+                return eyes.error();
+            }
+            walk = std::move(*eyes);
+        }
+        level = app::add_model(app, *model, scene_path);
+    } else {
+        level = app::load_scene_file(app, scene_path);
+    }
     if (!level) {
         return level.error();
     }
@@ -151,15 +191,25 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     });
     // The orbit moves the camera's own Transform in world space, so it takes the scene's camera
     // only when that has no parent (level files); a glTF camera inside the node tree is switched
-    // off and the capture places its own.
+    // off and the capture places its own. A walk always has its own (the player's eye).
     std::optional<ecs::Entity> camera;
     world.view<scene::Camera>().each([&](ecs::Entity e, scene::Camera& c) {
-        if (!camera && c.active && !world.has<scene::Parent>(e)) {
+        if (!camera && walk.empty() && c.active && !world.has<scene::Parent>(e)) {
             camera = e;
         } else {
             c.active = false;
         }
     });
+    if (!walk.empty()) {
+        scene::Camera eye;
+        eye.yfov = glm::radians(game::PLAYER_FOV_DEG);
+        eye.zfar = 400.0f;
+        camera = world.create();
+        world.emplace<scene::Name>(*camera, scene::Name{"capture walk camera"});
+        world.emplace<scene::Transform>(*camera, walk.front());
+        world.emplace<scene::WorldTransform>(*camera);
+        world.emplace<scene::Camera>(*camera, eye);
+    }
     result.scene = {scene_path.string(), level->name, level->triangles, renderables.size()};
 
     // The camera moves and the scene time is pinned from the path frame alone, so frame i looks
@@ -171,17 +221,25 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     apply_style(world, renderables, models.front());
     INK_TRY(app.prepare());
 
-    glm::vec3 eye(0.0f);
-    glm::vec3 target(0.0f);
-    if (camera) {
-        eye = world.get<scene::Transform>(*camera).translation;
-        target = level->camera_target;
+    if (!walk.empty()) {
+        state.camera = *camera;
+        const double seconds = static_cast<double>(walk.size()) / timing::FixedStep::DEFAULT_HZ;
+        state.path = make_walk(std::move(walk), static_cast<std::uint32_t>(opt.frames), opt.seed);
+        state.path.walk_seconds = seconds;
+        state.path.walk_file = walk_file.string();
     } else {
-        camera = place_camera(app, renderables, eye, target);
+        glm::vec3 eye(0.0f);
+        glm::vec3 target(0.0f);
+        if (camera) {
+            eye = world.get<scene::Transform>(*camera).translation;
+            target = level->camera_target;
+        } else {
+            camera = place_camera(app, renderables, eye, target);
+        }
+        state.camera = *camera;
+        state.path = make_orbit(eye, target, static_cast<std::uint32_t>(opt.frames), opt.seed);
+        state.path.from_level = level->has_camera;
     }
-    state.camera = *camera;
-    state.path = make_orbit(eye, target, static_cast<std::uint32_t>(opt.frames), opt.seed);
-    state.path.from_level = level->has_camera;
     result.path = state.path;
 
     const render::FrameProfiler& profiler = app.profiler();

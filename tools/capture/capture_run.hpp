@@ -10,10 +10,15 @@
 #include <ink/core/result.hpp>
 
 #include <atomic>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace ink::capture {
+
+/// The scene a capture renders when --scene is not given: the sample game's courtyard (with its
+/// walk, assets/levels/courtyard.walk).
+std::filesystem::path default_scene();
 
 /// Runs the capture of `styles` (registered names, validated by the caller). Errors keep their
 /// kind (no device / bad level: exit 2; GPU or internal: exit 1). `stop` set (SIGINT) ends the

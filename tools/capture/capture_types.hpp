@@ -3,6 +3,7 @@
 // measured frame, and the facts about the machine and the scene. See docs/capture.md.
 
 #include <ink/gpu/readback.hpp>
+#include <ink/scene/components.hpp>
 
 #include <glm/glm.hpp>
 
@@ -14,11 +15,12 @@ namespace ink::capture {
 
 /// The command line, parsed.
 struct Options {
-    std::string scene;          ///< level file; "" = ink::app::default_level_path()
+    std::string scene;          ///< level file; "" = default_scene()
+    std::string walk;           ///< walk script; "" = <level>.walk beside it, "orbit" = none
     std::string styles = "all"; ///< "all" or a comma-separated list of style names
-    int frames = 300;           ///< measured frames per style and round
-    int warmup = 30;            ///< unrecorded frames before each measured segment
-    int rounds = 3;             ///< times every style is measured, interleaved
+    int frames = 60;            ///< measured frames per style and round
+    int warmup = 10;            ///< unrecorded frames before each measured segment
+    int rounds = 2;             ///< times every style is measured, interleaved
     std::uint32_t width = 1280; ///< render size in pixels
     std::uint32_t height = 720;
     std::string device;     ///< "", "cpu", "gpu" or part of the device name
@@ -40,7 +42,8 @@ struct FrameRecord {
     std::uint32_t pipeline_binds = 0; ///< scene pass pipeline binds
 };
 
-/// The deterministic camera path (an orbit around the level camera's target).
+/// The deterministic camera path: a scripted first-person walk through the level (when it has
+/// a walk script), else an orbit around the level camera's target.
 struct CameraPath {
     glm::vec3 target{0.0f};   ///< orbit centre
     float radius = 1.0f;      ///< horizontal distance of the eye from the target
@@ -49,6 +52,12 @@ struct CameraPath {
     float phase = 0.0f;       ///< seed-derived offset added to every frame's angle, radians
     std::uint32_t period = 1; ///< frames per full orbit (= --frames)
     bool from_level = true;   ///< false: the level had no camera; one was placed from bounds
+    /// The walk: the eye after each fixed step of the walk script (empty: the orbit). Frame i
+    /// shows step (i * size / period + offset) mod size.
+    std::vector<scene::Transform> walk;
+    std::uint32_t walk_offset = 0; ///< steps the seed moves frame 0 along the walk
+    double walk_seconds = 0.0;     ///< simulated length of the walk
+    std::string walk_file;         ///< the walk script
 };
 
 /// Facts about the device the capture ran on.

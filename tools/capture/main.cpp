@@ -5,7 +5,6 @@
 #include "report_data.hpp"
 #include "report_folder.hpp"
 
-#include <ink/app/level.hpp>
 #include <ink/core/log.hpp>
 #include <ink/render/style_library.hpp>
 #include <ink/scene/style_names.hpp>
@@ -151,7 +150,7 @@ int run(const ink::capture::Options& opt, int argc, char** argv) {
         return ink::tools::fail(TOOL, styles.error().message);
     }
     const std::string scene =
-        opt.scene.empty() ? ink::app::default_level_path().string() : opt.scene;
+        opt.scene.empty() ? ink::capture::default_scene().string() : opt.scene;
     if (!std::ifstream(scene)) {
         return ink::tools::fail(TOOL, "--scene " + scene + ": cannot read the level file");
     }
@@ -191,7 +190,10 @@ int main(int argc, char** argv) {
                  TOOL};
     app.add_option("--scene", opt.scene,
                    "scene: a level (.json) or glTF 2.0 (.gltf, .glb) (default: " +
-                       ink::app::default_level_path().string() + ")");
+                       ink::capture::default_scene().string() + ")");
+    app.add_option("--walk", opt.walk,
+                   "camera path: an input script walked through a glTF level from its spawn "
+                   "point (default: <level>.walk beside the level when there is one), or 'orbit'");
     app.add_option("--styles", opt.styles,
                    "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
         ->capture_default_str();
@@ -206,7 +208,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     ink::tools::add_size_options(app, opt.width, opt.height, "render");
     ink::tools::add_device_option(app, opt.device);
-    app.add_option("--seed", opt.seed, "phase of the camera orbit (same seed, same frames)")
+    app.add_option("--seed", opt.seed,
+                   "where on the camera path frame 0 lies (same seed, same frames)")
         ->capture_default_str();
     ink::tools::add_validate_flag(app, opt.validate);
     app.add_option("--out", opt.out, "report folder (created when missing)")->required();

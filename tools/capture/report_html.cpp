@@ -5,6 +5,7 @@
 #include <ink/timing/frame_summary.hpp>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace ink::capture {
 namespace {
@@ -84,9 +85,14 @@ std::string facts(const CaptureResult& r) {
                                       std::to_string(o.frames) + " (warm-up " +
                                       std::to_string(o.warmup) + ", drain " +
                                       std::to_string(r.drain_frames) + " per segment)");
-    s += fact("Camera", std::string(r.path.from_level ? "orbit of the level camera"
-                                                      : "orbit around the scene bounds") +
-                            ", seed " + std::to_string(o.seed));
+    const std::string path =
+        !r.path.walk.empty()
+            ? "walk through the level (" +
+                  std::filesystem::path(r.path.walk_file).filename().string() + ", " +
+                  std::to_string(static_cast<int>(r.path.walk_seconds + 0.5)) + " s)"
+        : r.path.from_level ? std::string("orbit of the level camera")
+                            : std::string("orbit around the scene bounds");
+    s += fact("Camera", path + ", seed " + std::to_string(o.seed));
     s += fact("Date (UTC)", r.date_utc);
     s += fact("malloc tuning", r.malloc_tuned ? "on" : "off");
     s += fact("Pipelines created while measuring", std::to_string(r.pipelines_during),

@@ -25,6 +25,27 @@ json figures(const std::optional<timing::FrameSummary>& s) {
     return s ? figures(*s) : json(nullptr);
 }
 
+// The camera path: the walk (script, length, offset) or the orbit (centre, radius, height).
+json camera_json(const CameraPath& p) {
+    if (!p.walk.empty()) {
+        return {{"path", "walk"},
+                {"walk_file", p.walk_file},
+                {"walk_seconds", p.walk_seconds},
+                {"walk_steps", p.walk.size()},
+                {"offset_steps", p.walk_offset},
+                {"period_frames", p.period},
+                {"screenshot_frame", SCREENSHOT_FRAME}};
+    }
+    return {{"path", "orbit"},
+            {"from_level", p.from_level},
+            {"target", {p.target.x, p.target.y, p.target.z}},
+            {"radius", p.radius},
+            {"height", p.height},
+            {"phase_rad", p.phase},
+            {"period_frames", p.period},
+            {"screenshot_frame", SCREENSHOT_FRAME}};
+}
+
 json range(const CountRange& r) {
     return json{{"min", r.min}, {"max", r.max}};
 }
@@ -120,15 +141,7 @@ json report_json(const CaptureResult& r, const std::vector<StyleStats>& stats) {
           {"drain_frames", r.drain_frames},
           {"seed", o.seed},
           {"styles", r.styles}}},
-        {"camera",
-         {{"path", "orbit"},
-          {"from_level", r.path.from_level},
-          {"target", {r.path.target.x, r.path.target.y, r.path.target.z}},
-          {"radius", r.path.radius},
-          {"height", r.path.height},
-          {"phase_rad", r.path.phase},
-          {"period_frames", r.path.period},
-          {"screenshot_frame", SCREENSHOT_FRAME}}},
+        {"camera", camera_json(r.path)},
         {"pipelines",
          {{"at_start", r.pipelines_at_start}, {"created_during_measurement", r.pipelines_during}}},
         {"frames_rendered", r.frames_rendered},

@@ -98,9 +98,9 @@ class Level {
 
 // Colours (linear RGB), chosen together: warm stone, terracotta, grass, wood, sepia ink.
 struct Palette {
-    glm::vec3 grass{0.30f, 0.50f, 0.22f};
-    glm::vec3 path{0.80f, 0.72f, 0.58f};
-    glm::vec3 wall{0.86f, 0.79f, 0.66f};
+    glm::vec3 grass{0.24f, 0.44f, 0.17f};
+    glm::vec3 path{0.70f, 0.62f, 0.48f};
+    glm::vec3 wall{0.80f, 0.73f, 0.60f};
     glm::vec3 coping{0.62f, 0.56f, 0.48f};
     glm::vec3 gate{0.78f, 0.64f, 0.50f};
     glm::vec3 platform{0.70f, 0.62f, 0.52f};
@@ -225,8 +225,8 @@ void portico(Level& l, const Palette& c) {
              architecture_look());
     // Two pillars flanking the main path.
     const int lamp_pillar = l.mesh("path pillar", pillar_mesh(0.26f, 2.6f), column);
-    l.place("path pillar west", lamp_pillar, architecture_look(), {-2.4f, 0.0f, 9.0f});
-    l.place("path pillar east", lamp_pillar, architecture_look(), {2.4f, 0.0f, 9.0f});
+    l.place("path pillar west", lamp_pillar, architecture_look(), {-3.2f, 0.0f, 9.0f});
+    l.place("path pillar east", lamp_pillar, architecture_look(), {3.2f, 0.0f, 9.0f});
 }
 
 void sculpture(Level& l, const Palette& c) {
@@ -266,7 +266,7 @@ void props(Level& l, const Palette& c) {
     l.place("crate 5", crate, prop_look(), {-15.7f, 0.0f, -2.0f}, yaw(-20.0f));
     // In the court and the garden.
     l.place("crate 6", crate, prop_look(), {5.0f, 0.0f, 12.6f}, yaw(20.0f));
-    l.place("bench garden south", bench, prop_look(), {0.0f, 0.0f, -4.6f}, yaw(180.0f));
+    l.place("bench garden south", bench, prop_look(), {3.6f, 0.0f, -5.2f}, yaw(180.0f));
     l.place("bench garden west", bench, prop_look(), {-4.2f, 0.0f, -8.5f}, yaw(90.0f));
     l.place("bench court", bench, prop_look(), {-5.5f, 0.0f, 5.9f});
 }
@@ -318,18 +318,29 @@ void garden(Level& l, const Palette& c) {
 
 void lights_and_spawn(Level& l) {
     GltfBuilder& b = l.builder();
-    NodeDesc sun;
-    sun.name = "sun";
-    sun.light = b.light("sun", LightKind::Directional, {1.0f, 0.93f, 0.80f}, 1.0f);
-    sun.rotation = facing({-0.45f, -0.75f, -0.5f});
-    b.node(sun);
-    NodeDesc sky;
-    sky.name = "sky fill";
-    sky.light = b.light("sky fill", LightKind::Directional, {0.32f, 0.36f, 0.46f}, 1.0f);
-    sky.rotation = facing({0.5f, -0.35f, 0.6f});
-    b.node(sky);
-    const int lantern = b.light("lantern", LightKind::Point, {1.0f, 0.78f, 0.5f}, 6.0f);
-    const glm::vec3 lanterns[] = {{-2.4f, 3.0f, 9.0f}, {2.4f, 3.0f, 9.0f}, {-14.5f, 3.1f, 5.8f}};
+    // A high sun (so its highlight on the ground shows only looking steeply down), a cool sky
+    // fill from the other side and a warm bounce from the ground: no face is left flat grey.
+    const struct {
+        const char* name;
+        glm::vec3 color;
+        float lux;
+        glm::vec3 direction;
+    } directional[] = {
+        {"sun", {1.0f, 0.94f, 0.82f}, 0.8f, {-0.32f, -0.9f, -0.3f}},
+        {"sky fill", {0.36f, 0.39f, 0.48f}, 1.0f, {0.55f, -0.45f, 0.7f}},
+        {"ground bounce", {0.22f, 0.19f, 0.15f}, 1.0f, {-0.2f, 1.0f, 0.15f}},
+    };
+    for (const auto& d : directional) {
+        NodeDesc n;
+        n.name = d.name;
+        n.light = b.light(d.name, LightKind::Directional, d.color, d.lux);
+        n.rotation = facing(d.direction);
+        b.node(n);
+    }
+    const int lantern = b.light("lantern", LightKind::Point, {1.0f, 0.78f, 0.5f}, 1.5f);
+    // One lantern, under the portico roof (point lights make rings in the cel styles: one is a
+    // feature, more are noise).
+    const glm::vec3 lanterns[] = {{-14.5f, 3.2f, 5.8f}};
     int i = 0;
     for (const glm::vec3& at : lanterns) {
         NodeDesc n;
@@ -341,7 +352,7 @@ void lights_and_spawn(Level& l) {
     // The player starts on the main path facing north, the arch ahead.
     NodeDesc spawn;
     spawn.name = "spawn";
-    spawn.translation = {0.0f, 0.0f, 11.5f};
+    spawn.translation = {0.0f, 0.0f, 12.6f};
     spawn.extras = {{"spawn", true}};
     b.node(spawn);
 }

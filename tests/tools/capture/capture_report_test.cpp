@@ -205,6 +205,24 @@ TEST(CaptureCameraPath, FrameZeroOfSeedZeroIsTheLevelView) {
     EXPECT_GT(glm::dot(glm::normalize(forward), glm::normalize(target - eye)), 0.9999f);
 }
 
+TEST(CaptureCameraPath, AWalkIsSampledEvenlyAndTheSeedMovesItsStart) {
+    std::vector<scene::Transform> eyes(100);
+    for (std::size_t i = 0; i < eyes.size(); ++i) {
+        eyes[i].translation = glm::vec3(static_cast<float>(i), 1.6f, 0.0f);
+    }
+    const CameraPath path = make_walk(eyes, 10, 0);
+    EXPECT_EQ(path.walk_offset, 0u);
+    EXPECT_EQ(eye_at(path, 0).x, 0.0f) << "seed 0: frame 0 is the walk's start";
+    EXPECT_EQ(eye_at(path, 5).x, 50.0f) << "frames spread over the whole walk";
+    EXPECT_EQ(eye_at(path, 9).x, 90.0f);
+    EXPECT_EQ(eye_at(path, 10).x, 0.0f) << "one walk per period";
+    EXPECT_EQ(camera_transform(path, 3).translation, eyes[30].translation);
+    const CameraPath seeded = make_walk(eyes, 10, 7);
+    EXPECT_NE(eye_at(seeded, 0).x, 0.0f);
+    EXPECT_EQ(seeded.walk_offset, make_walk(eyes, 10, 7).walk_offset) << "same seed, same path";
+    EXPECT_NE(seeded.walk_offset, make_walk(eyes, 10, 8).walk_offset);
+}
+
 TEST(CaptureContactSheet, LabelsEveryStyle) {
     gpu::HostImage shot;
     shot.width = 160;

@@ -322,6 +322,39 @@ TEST_F(CaptureTool, RewritingAReportReplacesItWhole) {
     fs::remove_all(dir);
 }
 
+TEST(CaptureToolWalk, TheDefaultSceneIsWalkedThroughAndOtherScenesOrbit) {
+    // The default scene is the sample game's courtyard, walked by courtyard.walk.
+    const fs::path walk = fresh_dir("walk");
+    std::string err;
+    const int code = run_tool("--styles plain --rounds 1 --frames 3 --warmup 0 --width 64 "
+                              "--height 36 --out " +
+                                  walk.string(),
+                              nullptr, &err);
+    if (code != 0 && no_device(err)) {
+        GTEST_SKIP() << err;
+    }
+    ASSERT_EQ(code, 0) << err;
+    const json r = json::parse(read_bytes(walk / "report.json"));
+    EXPECT_NE(r["scene"]["file"].get<std::string>().find("courtyard.gltf"), std::string::npos);
+    EXPECT_EQ(r["camera"]["path"], "walk");
+    EXPECT_GT(r["camera"]["walk_seconds"].get<double>(), 20.0) << "a walk through the level";
+    EXPECT_NE(r["camera"]["walk_file"].get<std::string>().find("courtyard.walk"),
+              std::string::npos);
+    // --walk orbit orbits the same level instead.
+    const fs::path orbit = fresh_dir("orbit");
+    ASSERT_EQ(run_tool("--styles plain --rounds 1 --frames 3 --warmup 0 --width 64 --height 36 "
+                       "--walk orbit --out " +
+                           orbit.string(),
+                       nullptr, &err),
+              0)
+        << err;
+    EXPECT_EQ(json::parse(read_bytes(orbit / "report.json"))["camera"]["path"], "orbit");
+    EXPECT_NE(load_png(walk / "screenshot-plain.png").rgba,
+              load_png(orbit / "screenshot-plain.png").rgba);
+    fs::remove_all(walk);
+    fs::remove_all(orbit);
+}
+
 // Error paths: one line on stderr, exit 2, and no report files.
 class CaptureToolErrors : public ::testing::Test {
   protected:
@@ -388,6 +421,30 @@ TEST_F(CaptureToolErrors, UnparsableScene) {
     EXPECT_TRUE(!fs::exists(dir) || list_dir(dir).empty());
 }
 
+TEST_F(CaptureToolErrors, BadWalks) {
+    const fs::path base = scratch("err-walk");
+    const fs::path demo = fs::path(INK_SOURCE_DIR) / "assets/levels/demo.json";
+    std::string err;
+    int code = run_tool("--scene " + demo.string() + " --walk " + (base / "w.walk").string() +
+                            " --styles plain --frames 1 --out " + (base / "a").string(),
+                        nullptr, &err);
+    if (no_device(err)) {
+        GTEST_SKIP() << err;
+    }
+    EXPECT_EQ(code, 2) << err;
+    EXPECT_EQ(line_count(err), 1u) << err;
+    EXPECT_NE(err.find("walks need a glTF level"), std::string::npos) << err;
+    const fs::path bad = base / "bad.walk";
+    std::ofstream(bad) << "0 press W\n1 dance\n";
+    code = run_tool("--walk " + bad.string() + " --styles plain --frames 1 --out " +
+                        (base / "b").string(),
+                    nullptr, &err);
+    EXPECT_EQ(code, 2) << err;
+    EXPECT_EQ(line_count(err), 1u) << err;
+    EXPECT_NE(err.find("bad.walk:2: unknown action 'dance'"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(base / "b" / "report.json"));
+}
+
 TEST_F(CaptureToolErrors, UnwritableOut) {
     const fs::path base = scratch("err-out");
     const fs::path file = base / "a-file";
@@ -419,8 +476,8 @@ TEST_F(CaptureToolErrors, BadArguments) {
 TEST(CaptureToolHelp, DocumentsEveryFlag) {
     std::string out;
     ASSERT_EQ(run_tool("--help", &out), 0);
-    for (const char* flag : {"--scene", "--styles", "--frames", "--warmup", "--rounds", "--width",
-                             "--height", "--device", "--seed", "--validate", "--out"}) {
+    for (const char* flag : {"--scene", "--walk", "--styles", "--frames", "--warmup", "--rounds",
+                             "--width", "--height", "--device", "--seed", "--validate", "--out"}) {
         EXPECT_NE(out.find(flag), std::string::npos) << flag;
     }
     EXPECT_NE(out.find("plain"), std::string::npos) << "lists the registered styles";
