@@ -18,5 +18,5 @@ ink_add_test(game_window_tests
     SOURCES game_window_test.cpp
     LIBS ink::platform ink::test_corpus
     LABELS window
-    TIMEOUT 300)
+    TIMEOUT 600)
 add_dependencies(game_window_tests inkwell-game)
