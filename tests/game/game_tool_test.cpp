@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -111,6 +113,60 @@ TEST_F(GameTool, ScriptedRunWithoutRenderingWritesOneTraceRowPerFixedStep) {
                   .code,
               0);
     EXPECT_EQ(slurp(trace), slurp(again));
+}
+
+// Rows of a trace as numbers: t, x, y, z, yaw, pitch, grounded.
+std::vector<std::array<double, 7>> parse_trace(const std::string& text) {
+    std::vector<std::array<double, 7>> rows;
+    for (const std::string& line : lines(text)) {
+        std::array<double, 7> r{};
+        if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &r[0], &r[1], &r[2], &r[3],
+                        &r[4], &r[5], &r[6]) == 7) {
+            rows.push_back(r);
+        }
+    }
+    return rows;
+}
+
+TEST_F(GameTool, TheCourtyardTourGoesThroughTheArchUpTheStairsAndDownTheRamp) {
+    const fs::path walk = LEVEL.parent_path() / "courtyard.walk";
+    const fs::path trace = file("tour.csv");
+    const auto r =
+        run_tool(GAME, "--input " + walk.string() + " --trace " + trace.string() + " --no-render");
+    ASSERT_EQ(r.code, 0) << r.all();
+    const auto rows = parse_trace(slurp(trace));
+    ASSERT_GT(rows.size(), 20u * 64u) << "a walk of more than 20 s";
+    bool garden = false;
+    bool platform = false;
+    double min_y = 1e9;
+    for (const auto& row : rows) {
+        garden = garden || row[3] < -6.0; // north of the arch
+        platform = platform || (row[1] > 10.5 && std::abs(row[2] - 1.5) < 0.02); // on top
+        min_y = std::min(min_y, row[2]);
+    }
+    EXPECT_TRUE(garden) << "walked through the arch into the garden";
+    EXPECT_TRUE(platform) << "walked up the stairs onto the platform, at its height";
+    EXPECT_GE(min_y, 0.0) << "never under the ground";
+    EXPECT_EQ(rows.back()[6], 1.0) << "ends standing";
+    EXPECT_LT(rows.back()[1], -12.0) << "ends under the portico";
+}
+
+TEST_F(GameTool, RunningIntoTheCourtyardWallStopsAtIt) {
+    // The spawn point faces north, 0.8 m from the south wall's face at z = 13.4: turn round, run.
+    const fs::path script = file("wall.txt", "0 look 180 0\n0 press W\n0 press Shift\n3 quit\n");
+    const fs::path trace = file("wall.csv");
+    ASSERT_EQ(
+        run_tool(GAME, "--input " + script.string() + " --trace " + trace.string() + " --no-render")
+            .code,
+        0);
+    const auto rows = parse_trace(slurp(trace));
+    ASSERT_FALSE(rows.empty());
+    double max_z = -1e9;
+    for (const auto& row : rows) {
+        max_z = std::max(max_z, row[3]);
+    }
+    EXPECT_LE(max_z, 13.4 - 0.3 + 1e-4) << "never into the wall";
+    EXPECT_NEAR(rows.back()[3], 13.4 - 0.3, 0.06) << "stopped at it";
 }
 
 TEST_F(GameTool, FramesStopsARunEarly) {
