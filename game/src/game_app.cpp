@@ -12,8 +12,6 @@
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
 
-#include <glm/gtc/quaternion.hpp>
-
 #include <unordered_map>
 
 namespace ink::game {
@@ -142,12 +140,10 @@ void player_system(GameState& g, ecs::World& world) {
     }
     // Between the last two steps by the fixed step's leftover (smooth at any frame rate); the
     // view turns at once.
-    const ControllerState& s = sim.player().state();
     scene::Transform& t = world.patch<scene::Transform>(g.camera);
     t.translation =
         sim.scripted() ? sim.player().eye() : glm::mix(g.previous_eye, sim.player().eye(), alpha);
-    t.rotation = glm::angleAxis(glm::radians(s.yaw_deg), glm::vec3(0.0f, 1.0f, 0.0f)) *
-                 glm::angleAxis(glm::radians(s.pitch_deg), glm::vec3(1.0f, 0.0f, 0.0f));
+    t.rotation = sim.player().view_rotation();
 }
 
 ecs::Entity make_camera(ecs::World& world) {
