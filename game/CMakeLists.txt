@@ -1,7 +1,6 @@
 # The sample walkable level: inkwell-game (docs/game.md). The simulation (collision world,
 # character controller, input scripts, traces) is a library without GPU or window, so tests and
 # the capture tool link it alone; the game with the App is a second library.
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 
 add_library(ink_game_sim STATIC
     src/collision_world.cpp
@@ -19,7 +18,7 @@ ink_target_warnings(ink_game_sim)
 add_library(ink_game STATIC src/game_app.cpp src/game_inputs.cpp src/style_override.cpp)
 add_library(ink::game ALIAS ink_game)
 target_include_directories(ink_game PUBLIC src)
-target_link_libraries(ink_game PUBLIC ink::game_sim ink::app ink::tools_common)
+target_link_libraries(ink_game PUBLIC ink::game_sim ink::app ink::styles ink::tools_common)
 ink_target_warnings(ink_game)
 
 add_executable(inkwell-game src/main.cpp)

@@ -9,6 +9,7 @@
 #include <ink/core/log.hpp>
 #include <ink/platform/window.hpp>
 #include <ink/scene/hierarchy.hpp>
+#include <ink/styles/builtin.hpp>
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
 
@@ -56,6 +57,8 @@ struct GameState {
     glm::vec3 previous_eye{0.0f};
     bool paused = false; ///< draw without stepping (the screenshot frame)
     bool mouse_captured = false;
+    bool outlines_warned = false; ///< "no outline pass" said once
+    bool panel_warned = false;    ///< "F1 panel not built" said once
 };
 
 void capture_mouse(GameState& g, bool capture) {
@@ -65,25 +68,54 @@ void capture_mouse(GameState& g, bool capture) {
     g.mouse_captured = capture;
 }
 
-// The keys that change what is shown, and Esc; a window only.
-void handle_view_keys(GameState& g, ecs::World& world, platform::InputState& in) {
-    const Key digits[] = {Key::Num0, Key::Num1, Key::Num2, Key::Num3,
-                          Key::Num4, Key::Num5, Key::Num6};
-    for (int d = 0; d < 7; ++d) {
-        if (in.was_pressed(digits[d])) {
-            if (const std::optional<int> choice = style_choice_of_key(d)) {
-                g.looks.apply(world, g.app->styles(), *choice);
-                if (g.app->hud() != nullptr) {
-                    g.app->hud()->set_styles(g.looks.styles_in_use(world));
-                }
-            }
+// Whether any pass of the renderer draws outlines (an outline plugin adds one).
+bool outlines_drawn(app::App& app) {
+    for (const std::string& name : app.renderer().pass_names()) {
+        if (name.find("outline") != std::string::npos) {
+            return true;
         }
     }
-    if (in.was_pressed(Key::O)) {
+    return false;
+}
+
+// A view key pressed (by the player or a script): styles, outlines, HUD, panel.
+void view_key(GameState& g, ecs::World& world, ScriptKey key) {
+    if (key >= ScriptKey::Num0 && key <= ScriptKey::Num6) {
+        const int digit = static_cast<int>(key) - static_cast<int>(ScriptKey::Num0);
+        if (const std::optional<int> choice = style_choice_of_key(digit)) {
+            g.looks.apply(world, g.app->styles(), *choice);
+            if (g.app->hud() != nullptr) {
+                g.app->hud()->set_styles(g.looks.styles_in_use(world, g.app->styles()));
+            }
+        }
+    } else if (key == ScriptKey::O) {
         g.outlines.toggle(world);
+        if (!g.outlines_warned && !outlines_drawn(*g.app)) {
+            log::warn("game", "O toggles the outlines, but no outline pass is registered yet: "
+                              "none are drawn");
+            g.outlines_warned = true;
+        }
+    } else if (key == ScriptKey::H) {
+        if (g.app->hud() != nullptr) {
+            g.app->hud()->toggle();
+        }
+    } else if (key == ScriptKey::F1 && !g.panel_warned) {
+        log::warn("game", "F1: the style parameter panel is not built yet (docs/game.md)");
+        g.panel_warned = true;
     }
-    if (in.was_pressed(Key::H) && g.app->hud() != nullptr) {
-        g.app->hud()->toggle();
+}
+
+// The player's keys that change what is shown, and Esc; a window only.
+void handle_view_keys(GameState& g, ecs::World& world, platform::InputState& in) {
+    const std::pair<Key, ScriptKey> keys[] = {
+        {Key::Num0, ScriptKey::Num0}, {Key::Num1, ScriptKey::Num1}, {Key::Num2, ScriptKey::Num2},
+        {Key::Num3, ScriptKey::Num3}, {Key::Num4, ScriptKey::Num4}, {Key::Num5, ScriptKey::Num5},
+        {Key::Num6, ScriptKey::Num6}, {Key::O, ScriptKey::O},       {Key::H, ScriptKey::H},
+        {Key::F1, ScriptKey::F1}};
+    for (const auto& [platform_key, key] : keys) {
+        if (in.was_pressed(platform_key)) {
+            view_key(g, world, key);
+        }
     }
     if (in.was_pressed(Key::Escape)) {
         if (g.mouse_captured) {
@@ -96,13 +128,15 @@ void handle_view_keys(GameState& g, ecs::World& world, platform::InputState& in)
     }
 }
 
-void handle_window_events(GameState& g, const std::vector<ScriptEvent>& events) {
+// A script's events the simulation leaves to the game: view keys and window events.
+void handle_script_events(GameState& g, ecs::World& world, const std::vector<ScriptEvent>& events) {
     platform::Window* w = g.app->window();
     for (const ScriptEvent& e : events) {
-        if (w == nullptr) {
+        if (e.action == ScriptAction::Press) {
+            view_key(g, world, e.key);
+        } else if (w == nullptr) {
             continue; // headless: there is no window to resize or minimise
-        }
-        if (e.action == ScriptAction::Resize) {
+        } else if (e.action == ScriptAction::Resize) {
             w->set_size(static_cast<std::uint32_t>(e.a), static_cast<std::uint32_t>(e.b));
         } else if (e.action == ScriptAction::Minimize) {
             w->minimize();
@@ -120,7 +154,7 @@ void player_system(GameState& g, ecs::World& world) {
     float alpha = 1.0f;
     if (!g.paused && sim.scripted()) {
         // Scripted: exactly one fixed step per frame, whatever the frame took.
-        handle_window_events(g, sim.apply_due_events());
+        handle_script_events(g, world, sim.apply_due_events());
         g.previous_eye = sim.player().eye();
         sim.step();
     } else if (!g.paused) {
@@ -173,24 +207,28 @@ int run_with_app(const GameOptions& options, GameInputs& inputs) {
     app_options.validate = options.validate;
     app_options.device = options.device;
     app_options.hud = true;
+    app_options.hud_key = std::nullopt; // H toggles it; F1 is the parameter panel's key
     auto created = app::App::create(app_options);
     if (!created) {
         return tools::fail(TOOL, created.error().message, created.error().exit_code());
     }
     app::App& app = **created;
     g.app = &app;
+    // The styles of keys 1-4 (and every style a level may name that is built in); hatch and
+    // combined draw plain until their plugins are added here.
+    app.add_plugin(styles::BuiltinStyles{});
     if (app.hud() != nullptr) {
         app.hud()->enabled = options.hud;
     }
-    auto level = app::add_model(app, inputs.model, inputs.level_path);
+    auto level = app::add_model(app, inputs.model, inputs.level_path, app::UnknownStyle::Plain);
     if (!level) {
         return tools::fail(TOOL, level.error().message, level.error().exit_code());
     }
     ecs::World& world = app.world();
     g.camera = make_camera(world);
-    g.looks.capture(world, app.styles());
+    g.looks.capture(world);
     if (app.hud() != nullptr) {
-        app.hud()->set_styles(g.looks.styles_in_use(world));
+        app.hud()->set_styles(g.looks.styles_in_use(world, app.styles()));
     }
 
     Simulation sim(inputs.geometry, player_settings(), 1.0 / app.options().fixed_hz);

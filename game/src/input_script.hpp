@@ -1,7 +1,8 @@
 #pragma once
 // Input scripts: a text file of timed input events that drives a scripted run (docs/game.md).
 // One event per line, `SECONDS ACTION [ARGS]`; `#` starts a comment. Actions: press KEY,
-// release KEY (W A S D Space Shift), look DYAW DPITCH (degrees), quit; for window tests also
+// release KEY (the movement keys W A S D Space Shift, held until released; the view keys 0-6 O H
+// F1, acting once when pressed), look DYAW DPITCH (degrees), quit; for window tests also
 // resize W H, minimize, restore.
 
 #include <ink/core/result.hpp>
@@ -17,10 +18,34 @@ namespace ink::game {
 /// What a script line does.
 enum class ScriptAction : std::uint8_t { Press, Release, Look, Quit, Resize, Minimize, Restore };
 
-/// The keys a script can press.
-enum class ScriptKey : std::uint8_t { W, A, S, D, Space, Shift };
+/// The keys a script can press: the movement keys first, then the view keys.
+enum class ScriptKey : std::uint8_t {
+    W,
+    A,
+    S,
+    D,
+    Space,
+    Shift,
+    Num0,
+    Num1,
+    Num2,
+    Num3,
+    Num4,
+    Num5,
+    Num6,
+    O,
+    H,
+    F1
+};
+/// Number of movement keys (W .. Shift), the ones a step reads.
+inline constexpr std::size_t MOVE_KEY_COUNT = 6;
 /// Number of ScriptKey values.
-inline constexpr std::size_t SCRIPT_KEY_COUNT = 6;
+inline constexpr std::size_t SCRIPT_KEY_COUNT = 16;
+
+/// Whether a key is a view key (0-6, O, H, F1): it acts on press, in the game, not the step.
+constexpr bool is_view_key(ScriptKey key) {
+    return static_cast<std::size_t>(key) >= MOVE_KEY_COUNT;
+}
 
 /// One parsed line.
 struct ScriptEvent {

@@ -18,10 +18,7 @@ struct GameExtras {
 Result<GameExtras> game_extras(const assets::Node& node, std::size_t index,
                                const std::string& file) {
     GameExtras out;
-    if (node.extras.empty()) {
-        return out;
-    }
-    const nlohmann::json extras = nlohmann::json::parse(node.extras, nullptr, false);
+    const nlohmann::json& extras = node.extras;
     if (!extras.is_object()) {
         return out; // extras that are not an object carry no keys of ours
     }

@@ -36,14 +36,18 @@ double Simulation::time() const {
 }
 
 std::vector<ScriptEvent> Simulation::apply_due_events() {
-    std::vector<ScriptEvent> window;
+    std::vector<ScriptEvent> window; // and view keys: the game's
     const double now = time();
     while (m_next < m_events.size() && m_events[m_next].time <= now) {
         const ScriptEvent& e = m_events[m_next++];
         switch (e.action) {
         case ScriptAction::Press:
         case ScriptAction::Release:
-            m_keys.down[static_cast<std::size_t>(e.key)] = e.action == ScriptAction::Press;
+            if (!is_view_key(e.key)) {
+                m_keys.down[static_cast<std::size_t>(e.key)] = e.action == ScriptAction::Press;
+            } else if (e.action == ScriptAction::Press) {
+                window.push_back(e);
+            }
             break;
         case ScriptAction::Look:
             m_player->look(e.a, e.b);

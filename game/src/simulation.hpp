@@ -20,7 +20,7 @@ namespace ink::game {
 
 /// The movement keys held down.
 struct HeldKeys {
-    std::array<bool, SCRIPT_KEY_COUNT> down{};
+    std::array<bool, MOVE_KEY_COUNT> down{};
 
     [[nodiscard]] bool is_down(ScriptKey k) const { return down[static_cast<std::size_t>(k)]; }
     /// The intent these keys express (W/S forward and back, A/D left and right, Shift runs,
@@ -39,9 +39,10 @@ class Simulation {
     /// Writes a trace row after every step.
     void set_trace(std::unique_ptr<TraceWriter> trace) { m_trace = std::move(trace); }
 
-    /// Applies the script events due at the start of the next step (press, release, look,
-    /// quit) and returns the window events among them (resize, minimize, restore) for the
-    /// caller. Does nothing without a script.
+    /// Applies the script events due at the start of the next step (movement keys, look,
+    /// quit) and returns the others for the caller: window events (resize, minimize, restore)
+    /// and view key presses (0-6, O, H, F1; their releases are dropped). Does nothing without
+    /// a script.
     std::vector<ScriptEvent> apply_due_events();
     /// One fixed step with the keys held now.
     void step();

@@ -286,6 +286,114 @@ TEST_F(GameTool, HeadlessRunSimulatesExactlyLikeNoRenderAndDraws) {
     EXPECT_GT(distinct_colors(image), 50u) << "a level drawn, not a blank frame";
 }
 
+// Pixels whose colour differs between two images of the same size.
+std::size_t differing_pixels(const ink::test::RgbaImage& a, const ink::test::RgbaImage& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4) {
+        n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] ||
+                     a.rgba[i + 2] != b.rgba[i + 2]
+                 ? 1
+                 : 0;
+    }
+    return n;
+}
+
+// The view keys through scripts, headless: what each run draws at the spawn point, and what it
+// says on stderr.
+class GameKeys : public GameTool {
+  protected:
+    struct Shot {
+        ink::test::RgbaImage image;
+        std::string err;
+    };
+    // Presses `keys` (script lines without the time) at t = 0 and draws a few frames.
+    Shot run_keys(const std::string& name, const std::vector<std::string>& keys, bool hud = false) {
+        std::string script;
+        for (const std::string& k : keys) {
+            script += "0 press " + k + "\n";
+        }
+        script += "0.05 quit\n";
+        const fs::path shot = file(name + ".png");
+        const auto r =
+            run_tool(GAME, "--input " + file(name + ".txt", script).string() +
+                               " --headless --validate --width 160 --height 90 " +
+                               (hud ? "" : "--no-hud ") + "--screenshot " + shot.string());
+        if (r.code != 0 && no_device(r.err)) {
+            m_skip = r.err;
+            return {};
+        }
+        EXPECT_EQ(r.code, 0) << name << ": " << r.all();
+        return {ink::test::load_rgba(shot), r.err};
+    }
+    std::string m_skip;
+};
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+        ++n;
+    }
+    return n;
+}
+
+TEST_F(GameKeys, NumberKeysGiveEveryObjectOneStyleAndZeroRestoresTheLevels) {
+    const Shot level = run_keys("level", {});
+    if (!m_skip.empty()) {
+        GTEST_SKIP() << m_skip;
+    }
+    ASSERT_EQ(level.image.width, 160);
+    std::vector<Shot> styles;
+    for (const char* key : {"1", "2", "3", "4"}) {
+        styles.push_back(run_keys(std::string("key") + key, {key}));
+    }
+    const std::size_t pixels = 160 * 90;
+    for (std::size_t a = 0; a < styles.size(); ++a) {
+        EXPECT_GT(differing_pixels(styles[a].image, level.image), pixels / 50)
+            << "key " << a + 1 << " changes the level's mixed looks";
+        for (std::size_t b = a + 1; b < styles.size(); ++b) {
+            EXPECT_GT(differing_pixels(styles[a].image, styles[b].image), pixels / 50)
+                << "keys " << a + 1 << " and " << b + 1 << " draw different styles";
+        }
+    }
+    const Shot restored = run_keys("restored", {"3", "0"});
+    EXPECT_EQ(differing_pixels(restored.image, level.image), 0u) << "0: each object's own style";
+}
+
+TEST_F(GameKeys, UnregisteredStylesDrawPlainWithOneWarningAndOutlinesSaySoOnce) {
+    const Shot plain = run_keys("plain", {"1"});
+    if (!m_skip.empty()) {
+        GTEST_SKIP() << m_skip;
+    }
+    const Shot hatch = run_keys("hatch", {"5", "1", "5", "O", "O", "F1", "F1"});
+    if (hatch.err.find("style 'hatch' is not registered") != std::string::npos) {
+        EXPECT_EQ(count(hatch.err, "style 'hatch' is not registered"), 1u) << hatch.err;
+        EXPECT_EQ(differing_pixels(hatch.image, plain.image), 0u) << "hatch falls back to plain";
+    } else {
+        EXPECT_GT(differing_pixels(hatch.image, plain.image), 0u) << "hatch registered: its look";
+    }
+    EXPECT_EQ(count(hatch.err, "the style parameter panel is not built"), 1u) << hatch.err;
+
+    const Shot level = run_keys("level", {});
+    const Shot bare = run_keys("bare", {"O"});
+    if (hatch.err.find("no outline pass is registered") != std::string::npos) {
+        EXPECT_EQ(count(hatch.err, "no outline pass is registered"), 1u) << hatch.err;
+        EXPECT_EQ(differing_pixels(bare.image, level.image), 0u) << "no outlines to hide";
+    } else {
+        EXPECT_GT(differing_pixels(bare.image, level.image), 0u) << "O hides the outlines";
+    }
+}
+
+TEST_F(GameKeys, HTogglesTheHud) {
+    const Shot quiet = run_keys("quiet", {});
+    if (!m_skip.empty()) {
+        GTEST_SKIP() << m_skip;
+    }
+    const Shot shown = run_keys("shown", {}, true);
+    const Shot hidden = run_keys("hidden", {"H"}, true);
+    EXPECT_GT(differing_pixels(shown.image, quiet.image), 100u) << "the HUD is drawn";
+    EXPECT_EQ(differing_pixels(hidden.image, quiet.image), 0u) << "H hides it";
+}
+
 TEST_F(GameTool, TheCommittedLevelIsWhatTheGeneratorWrites) {
     const fs::path out = m_dir / "courtyard.gltf";
     const auto r = run_tool(tool_path("inkwell-levelgen"), "--out " + out.string());

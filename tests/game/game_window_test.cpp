@@ -1,7 +1,7 @@
 // inkwell-game in a window (run under Xvfb by scripts/test, with openbox so minimising really
-// iconifies): a script of 300 frames that resizes, minimises and restores the window, with the
-// validation layer on, exits 0 with no validation message (a 640x360 window, to be quick on
-// lavapipe).
+// iconifies): a script of 300 frames that resizes, minimises and restores the window and
+// presses the style, outline and HUD keys, with the validation layer on, exits 0 with no validation
+// message (a 640x360 window, to be quick on lavapipe).
 #include <ink/platform/window.hpp>
 #include <ink/test/tool_process.hpp>
 #include <ink/test/window_manager.hpp>
@@ -29,10 +29,15 @@ TEST(GameWindow, ThreeHundredScriptedFramesWithResizeAndMinimiseExitCleanly) {
     // 300 frames are 4.6875 simulated seconds (one 1/64 s step per frame).
     std::ofstream(script) << "0 press W\n"
                              "0.5 look 25 -5\n"
+                             "0.7 press 3\n"
+                             "0.8 press O\n"
+                             "0.9 press H\n"
                              "1.0 resize 800 450\n"
                              "1.5 release W\n"
                              "1.6 minimize\n"
                              "2.2 restore\n"
+                             "2.3 press H\n"
+                             "2.4 press 0\n"
                              "2.5 press Shift\n"
                              "2.5 press W\n"
                              "3.0 resize 512 288\n"

@@ -56,6 +56,23 @@ TEST(InputScript, ParsesEveryActionAndKey) {
     EXPECT_EQ(script_key_name(ScriptKey::Space), "Space");
 }
 
+TEST(InputScript, ParsesTheViewKeys) {
+    const auto events = parse_input_script("0 press 0\n0 press 1\n0 press 6\n0 press o\n"
+                                           "0 press H\n0 press f1\n0 release 3\n",
+                                           "keys.txt");
+    ASSERT_TRUE(events) << events.error().message;
+    ASSERT_EQ(events->size(), 7u);
+    const ScriptKey expected[] = {ScriptKey::Num0, ScriptKey::Num1, ScriptKey::Num6, ScriptKey::O,
+                                  ScriptKey::H,    ScriptKey::F1,   ScriptKey::Num3};
+    for (std::size_t i = 0; i < events->size(); ++i) {
+        EXPECT_EQ((*events)[i].key, expected[i]) << "line " << i + 1;
+        EXPECT_TRUE(is_view_key((*events)[i].key));
+    }
+    EXPECT_FALSE(is_view_key(ScriptKey::Shift));
+    EXPECT_EQ(script_key_name(ScriptKey::F1), "F1");
+    EXPECT_FALSE(parse_input_script("0 press 7\n", "k.txt")) << "7 is no key of the game";
+}
+
 TEST(InputScript, AnEmptyScriptHasNoEvents) {
     const auto events = parse_input_script("# nothing\n\n   \n", "empty.txt");
     ASSERT_TRUE(events) << events.error().message;

@@ -79,6 +79,24 @@ TEST(Simulation, WindowEventsAreHandedToTheCaller) {
     EXPECT_EQ(seen, expected);
 }
 
+TEST(Simulation, ViewKeyPressesAreHandedToTheCallerAndMoveNothing) {
+    test::Soup s;
+    s.floor().spawn({0.0f, 0.0f, 0.0f});
+    Simulation sim(s.level, ControllerSettings{}, DT);
+    sim.set_script(script("0 press 3\n0 release 3\n0.05 press O\n0.1 press 0\n0.2 quit\n"));
+    std::vector<ScriptKey> seen;
+    while (!sim.script_finished()) {
+        for (const ScriptEvent& e : sim.apply_due_events()) {
+            EXPECT_EQ(e.action, ScriptAction::Press) << "releases of view keys are dropped";
+            seen.push_back(e.key);
+        }
+        sim.step();
+    }
+    EXPECT_EQ(seen, (std::vector<ScriptKey>{ScriptKey::Num3, ScriptKey::O, ScriptKey::Num0}));
+    EXPECT_NEAR(sim.player().state().feet.x, 0.0f, 1e-4f);
+    EXPECT_NEAR(sim.player().state().feet.z, 0.0f, 1e-4f);
+}
+
 TEST(Simulation, TheTraceHasAHeaderAndOneRowPerStep) {
     test::Soup s;
     s.floor().spawn({1.0f, 0.0f, 2.0f}, 30.0f);
@@ -118,7 +136,7 @@ TEST(Simulation, TenMinutesOfRandomInputOnTheSampleLevelNeverFallThroughTheGroun
 
     std::mt19937 rng(20261216);
     std::uniform_real_distribution<double> gap(0.05, 1.5);
-    std::uniform_int_distribution<int> key(0, static_cast<int>(SCRIPT_KEY_COUNT) - 1);
+    std::uniform_int_distribution<int> key(0, static_cast<int>(MOVE_KEY_COUNT) - 1);
     std::uniform_real_distribution<double> turn(-120.0, 120.0);
     std::uniform_real_distribution<double> tilt(-30.0, 30.0);
     std::ostringstream text;

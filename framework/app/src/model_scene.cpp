@@ -4,7 +4,9 @@
 #include <ink/app/level.hpp>
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/assets/scene_import.hpp>
+#include <ink/core/json_reader.hpp>
 #include <ink/core/log.hpp>
+#include <ink/render/object_look.hpp>
 #include <ink/scene/hierarchy.hpp>
 
 #include <algorithm>
@@ -28,7 +30,69 @@ bool same_sampler(const scene::SamplerData& a, const scene::SamplerData& b) {
            a.mipmaps == b.mipmaps;
 }
 
+// The style a node's look names when the library has no such style (nullopt otherwise).
+std::optional<std::string> unregistered_style(const render::StyleLibrary& styles,
+                                              const nlohmann::json& inkwell) {
+    if (!inkwell.is_object()) {
+        return std::nullopt;
+    }
+    const auto it = inkwell.find("style");
+    if (it == inkwell.end() || !it->is_string() || styles.id_named(it->get<std::string>())) {
+        return std::nullopt;
+    }
+    return it->get<std::string>();
+}
+
+// Inherited looks repeat a parent's warning: say each once.
+void add_once(std::vector<std::string>& warnings, std::string warning) {
+    if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end()) {
+        warnings.push_back(std::move(warning));
+    }
+}
+
 } // namespace
+
+Result<std::vector<std::optional<render::ObjectLook>>>
+parse_node_looks(const render::StyleLibrary& styles, const assets::Model& model,
+                 const std::string& file, std::vector<std::string>& warnings,
+                 UnknownStyle unknown_style) {
+    std::vector<std::optional<render::ObjectLook>> looks(model.nodes.size());
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+        const assets::Node& node = model.nodes[i];
+        if (node.inkwell.is_null()) {
+            continue;
+        }
+        const std::string at = "/nodes/" + std::to_string(i) + "/extras/inkwell";
+        const nlohmann::json* source = &node.inkwell;
+        nlohmann::json plain;
+        if (unknown_style == UnknownStyle::Plain) {
+            if (auto name = unregistered_style(styles, node.inkwell)) {
+                plain = {{"style", std::string(styles.name_of(scene::DEFAULT_STYLE))}};
+                if (node.inkwell.contains("outline")) {
+                    plain["outline"] = node.inkwell["outline"];
+                }
+                source = &plain;
+                add_once(warnings, file + ": style \"" + *name +
+                                       "\" is not registered (registered: " + styles.name_list() +
+                                       "); its nodes are drawn as " +
+                                       std::string(styles.name_of(scene::DEFAULT_STYLE)));
+            }
+        }
+        std::vector<std::string> unknown;
+        JsonReader in(*source, file, at, &unknown);
+        in.set_origins(node.inkwell_origins);
+        auto look = render::parse_look(styles, in, false);
+        if (!look) {
+            return look.error();
+        }
+        in.warn_unread();
+        for (std::string& w : unknown) {
+            add_once(warnings, std::move(w)); // a parent's key is inherited by its children
+        }
+        looks[i] = std::move(*look);
+    }
+    return looks;
+}
 
 Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     auto model = assets::load_gltf(path);
@@ -38,12 +102,19 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     return add_model(app, *model, path);
 }
 
-Result<LevelInfo> add_model(App& app, const assets::Model& model,
-                            const std::filesystem::path& path) {
+Result<LevelInfo> add_model(App& app, const assets::Model& model, const std::filesystem::path& path,
+                            UnknownStyle unknown) {
     render::Renderer& renderer = app.renderer();
     LevelInfo info;
     info.name = path.stem().string();
     info.warnings = model.warnings;
+
+    // Each node's look, read once (its parts share it) by the application's style library.
+    auto looks =
+        parse_node_looks(app.styles(), model, path.filename().string(), info.warnings, unknown);
+    if (!looks) {
+        return looks.error();
+    }
 
     // One texture per (image, sampler) pair the materials use.
     std::vector<std::pair<std::pair<std::int32_t, scene::SamplerData>, TextureHandle>> textures;
@@ -88,7 +159,13 @@ Result<LevelInfo> add_model(App& app, const assets::Model& model,
         meshes.push_back(*handle);
     }
     assets::ModelHandles handles{meshes, materials, renderer.default_material()};
-    auto imported = assets::import_scene(app.world(), model, handles);
+    auto imported =
+        assets::import_scene(app.world(), model, handles, std::nullopt,
+                             [&looks](ecs::World& world, ecs::Entity e, std::uint32_t node) {
+                                 if ((*looks)[node]) {
+                                     render::apply_look(*(*looks)[node], world, e);
+                                 }
+                             });
     if (!imported) {
         return imported.error();
     }

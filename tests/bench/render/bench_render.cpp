@@ -1,6 +1,8 @@
 // bench-render: cost of one lit 1280x720 frame on the current device (lavapipe here) for a
 // scene of ~100k triangles, and the page faults per frame (glibc malloc tuning on vs off:
 // run once as is and once with INK_MALLOC_TUNING=0; tuning must happen before the instance).
+#include "bench_floor.hpp"
+
 #include <ink/core/malloc_tuning.hpp>
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/presenter.hpp>
@@ -8,12 +10,14 @@
 #include <ink/render/procedural.hpp>
 #include <ink/render/renderer.hpp>
 #include <ink/styles/builtin.hpp>
+#include <ink/tools/image_file.hpp>
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sys/resource.h>
 
@@ -32,9 +36,7 @@ struct Scene {
     std::unique_ptr<render::StyleLibrary> styles;
     std::unique_ptr<render::Renderer> renderer;
     std::unique_ptr<gpu::OffscreenPresenter> presenter;
-    render::DrawList draws;
-    std::vector<render::GpuLight> lights;
-    render::RenderView view;
+    render::FrameScene frame; ///< draws, lights and view
     std::uint64_t triangles = 0;
 };
 
@@ -47,7 +49,9 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
     }
     s->device = std::move(*device);
     s->styles = std::make_unique<render::StyleLibrary>();
-    styles::register_builtin_styles(*s->styles);
+    if (!styles::add_builtin_styles(*s->styles)) {
+        return nullptr;
+    }
     s->renderer = std::make_unique<render::Renderer>(*s->device, *s->styles);
     // 5 x 5 grid alternating spheres and tori: ~100k triangles.
     const scene::MeshData sphere = render::make_sphere(0.8f, 64, 32);
@@ -69,20 +73,20 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height) {
             render::DrawItem item;
             item.mesh = is_sphere ? *sphere_h : *torus_h;
             item.material = s->renderer->default_material();
-            item.object = s->draws.add_object(obj);
-            s->draws.items.push_back(item);
+            item.object = s->frame.draws.add_object(obj);
+            s->frame.draws.items.push_back(item);
             s->triangles += (is_sphere ? sphere.indices.size() : torus.indices.size()) / 3;
         }
     }
-    s->draws.sort();
+    s->frame.draws.sort();
     render::GpuLight key;
     key.position = {-6.0f, 8.0f, 8.0f, 1.0f};
     key.diffuse = {1.0f, 0.95f, 0.9f, 10000.0f};
     key.specular = {0.4f, 0.4f, 0.4f, 0.0f};
     key.ambient = {0.05f, 0.05f, 0.06f, 1.0f};
-    s->lights = {key};
-    s->view = render::frame_bounds({-6, -1, -6}, {6, 1, 6},
-                                   static_cast<float>(width) / static_cast<float>(height));
+    s->frame.lights = {key};
+    s->frame.view = render::frame_bounds({-6, -1, -6}, {6, 1, 6},
+                                         static_cast<float>(width) / static_cast<float>(height));
     const render::PipelineKey keys[] = {render::PipelineKey{}};
     if (!s->styles->prewarm(*s->device, keys)) {
         return nullptr;
@@ -99,11 +103,8 @@ bool frame(Scene& s) {
         return false;
     }
     auto target = s.presenter->acquire();
-    render::FrameInput input;
-    input.view = s.view;
-    input.lights = s.lights;
-    input.draws = &s.draws;
-    if (!s.renderer->record(**cmd, input, (*target)->image)) {
+    // As render_prepare does every frame: plan, then record.
+    if (!s.renderer->plan_frame(s.frame) || !s.renderer->record(**cmd, s.frame, (*target)->image)) {
         return false;
     }
     return s.presenter->present().ok();
@@ -134,6 +135,50 @@ void lit_frame_1280x720(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(lit_frame_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+// The floor's mesh case through the App, per style: args width, height, style index (0 plain,
+// 1 cel-rgb, 2 cel-hsl, 3 cel-bands).
+void floor_mesh(benchmark::State& state) {
+    static const char* const STYLES[] = {"plain", "cel-rgb", "cel-hsl", "cel-bands"};
+    const char* style = STYLES[state.range(2)];
+    auto app = bench::make_floor_app(static_cast<std::uint32_t>(state.range(0)),
+                                     static_cast<std::uint32_t>(state.range(1)), style);
+    if (!app) {
+        state.SkipWithError(app.error().message.c_str());
+        return;
+    }
+    for (int i = 0; i < 10; ++i) { // warm-up, as the floor's
+        if (!bench::floor_frame(**app)) {
+            state.SkipWithError("frame failed");
+            return;
+        }
+    }
+    for (auto _ : state) {
+        if (!bench::floor_frame(**app)) {
+            state.SkipWithError("frame failed");
+            break;
+        }
+    }
+    // INK_BENCH_DUMP=DIR writes the last frame, to compare with the floor's --dump.
+    if (const char* dir = std::getenv("INK_BENCH_DUMP")) {
+        (*app)->offscreen()->request_readback();
+        (void)bench::floor_frame(**app);
+        if (auto image = (*app)->offscreen()->take_readback()) {
+            (void)tools::write_image_file(std::string(dir) + "/floor_mesh_" +
+                                              std::to_string(state.range(0)) + "_" + style + ".png",
+                                          *image);
+        }
+    }
+    state.SetLabel(style);
+    state.counters["triangles"] = 99840;
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(floor_mesh)
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3}})
+    ->ArgsProduct({{640}, {360}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 } // namespace
 
