@@ -25,10 +25,15 @@ function(ink_add_test name)
     if(NOT label_count EQUAL 1)
         message(FATAL_ERROR "ink_add_test(${name}): exactly one label, got '${ARG_LABELS}'")
     endif()
+    set(lock)
+    if(ARG_LABELS STREQUAL "window")
+        # One X display (xvfb-run) and one window manager for all: window tests take turns.
+        set(lock RESOURCE_LOCK x_display)
+    endif()
     gtest_discover_tests(${name}
         DISCOVERY_TIMEOUT 120
         PROPERTIES LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT}
-                   ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}")
+                   ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}" ${lock})
 endfunction()
 
 # ink_add_bench(<name> SOURCES ... LIBS ...): a Google Benchmark executable in build/bin,
