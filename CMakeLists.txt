@@ -37,6 +37,8 @@ ink_find_package(TinyGLTF)
 # bindings from other packages and fails when they are not installed.
 ink_pkg_check_modules(OIIO OpenImageIO)
 ink_pkg_check_modules(IMGUI imgui)
+# Bullet for the sample game's collision, which the capture's walk links too.
+ink_pkg_check_modules(BULLET bullet)
 
 # The build tree is laid out like an install: executables in build/bin, compiled SPIR-V in
 # build/share/inkwell/shaders and the repo's assets linked at build/share/inkwell/assets, so

@@ -11,11 +11,16 @@
 #include <ink/core/result.hpp>
 
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace ink::capture {
+
+/// The scene a capture renders when --scene is not given: the sample game's courtyard (with its
+/// walk, assets/levels/courtyard.walk).
+std::filesystem::path default_scene();
 
 /// Adds the styles (and passes) a capture measures to its App, before the scene loads.
 using Plugins = std::function<void(app::App&)>;

@@ -5,7 +5,6 @@
 #include "report_data.hpp"
 #include "report_folder.hpp"
 
-#include <ink/app/level.hpp>
 #include <ink/core/log.hpp>
 #include <ink/render/style_library.hpp>
 #include <ink/styles/builtin.hpp>
@@ -127,7 +126,7 @@ int run(const ink::capture::Options& opt, int argc, char** argv) {
                                           color.error().message);
     }
     const std::string scene =
-        opt.scene.empty() ? ink::app::default_level_path().string() : opt.scene;
+        opt.scene.empty() ? ink::capture::default_scene().string() : opt.scene;
     if (!std::ifstream(scene)) {
         return ink::tools::fail(TOOL, "--scene " + scene + ": cannot read the level file");
     }
@@ -169,7 +168,10 @@ int main(int argc, char** argv) {
                  TOOL};
     app.add_option("--scene", opt.scene,
                    "scene: a level (.json) or glTF 2.0 (.gltf, .glb) (default: " +
-                       ink::app::default_level_path().string() + ")");
+                       ink::capture::default_scene().string() + ")");
+    app.add_option("--walk", opt.walk,
+                   "camera path: an input script walked through a glTF level from its spawn "
+                   "point (default: <level>.walk beside the level when there is one), or 'orbit'");
     app.add_option("--styles", opt.styles,
                    "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
         ->capture_default_str();
@@ -184,7 +186,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     ink::tools::add_size_options(app, opt.width, opt.height, "render");
     ink::tools::add_device_option(app, opt.device);
-    app.add_option("--seed", opt.seed, "phase of the camera orbit (same seed, same frames)")
+    app.add_option("--seed", opt.seed,
+                   "where on the camera path frame 0 lies (same seed, same frames)")
         ->capture_default_str();
     app.add_option("--outline", opt.outline,
                    "outlines every style is measured with: a comma list of none, hull, edges, "

@@ -154,7 +154,7 @@ Result<bool> App::frame() {
             static_cast<float>(extent.width) / static_cast<float>(extent.height);
     }
     if (m_hud) {
-        if (m_window && m_window->input().was_pressed(platform::Key::F1)) {
+        if (m_window && m_options.hud_key && m_window->input().was_pressed(*m_options.hud_key)) {
             m_hud->toggle();
         }
         m_hud->update(*m_profiler);

@@ -30,20 +30,56 @@ bool same_sampler(const scene::SamplerData& a, const scene::SamplerData& b) {
            a.mipmaps == b.mipmaps;
 }
 
+// The style a node's look names when the library has no such style (nullopt otherwise).
+std::optional<std::string> unregistered_style(const render::StyleLibrary& styles,
+                                              const nlohmann::json& inkwell) {
+    if (!inkwell.is_object()) {
+        return std::nullopt;
+    }
+    const auto it = inkwell.find("style");
+    if (it == inkwell.end() || !it->is_string() || styles.id_named(it->get<std::string>())) {
+        return std::nullopt;
+    }
+    return it->get<std::string>();
+}
+
+// Inherited looks repeat a parent's warning: say each once.
+void add_once(std::vector<std::string>& warnings, std::string warning) {
+    if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end()) {
+        warnings.push_back(std::move(warning));
+    }
+}
+
 } // namespace
 
 Result<std::vector<std::optional<render::ObjectLook>>>
 parse_node_looks(const render::StyleLibrary& styles, const assets::Model& model,
-                 const std::string& file, std::vector<std::string>& warnings) {
+                 const std::string& file, std::vector<std::string>& warnings,
+                 UnknownStyle unknown_style) {
     std::vector<std::optional<render::ObjectLook>> looks(model.nodes.size());
     for (std::size_t i = 0; i < model.nodes.size(); ++i) {
         const assets::Node& node = model.nodes[i];
         if (node.inkwell.is_null()) {
             continue;
         }
+        const std::string at = "/nodes/" + std::to_string(i) + "/extras/inkwell";
+        const nlohmann::json* source = &node.inkwell;
+        nlohmann::json plain;
+        if (unknown_style == UnknownStyle::Plain) {
+            if (auto name = unregistered_style(styles, node.inkwell)) {
+                plain = {{"style", std::string(styles.name_of(scene::DEFAULT_STYLE))}};
+                if (node.inkwell.contains("outline")) {
+                    plain["outline"] = node.inkwell["outline"];
+                }
+                source = &plain;
+                add_once(warnings, file + ": style \"" + *name +
+                                       "\" is not registered (registered: " + styles.name_list() +
+                                       "); its nodes are drawn as " +
+                                       std::string(styles.name_of(scene::DEFAULT_STYLE)));
+            }
+        }
         std::vector<std::string> unknown;
-        JsonReader in(node.inkwell, file, "/nodes/" + std::to_string(i) + "/extras/inkwell",
-                      &unknown);
+        JsonReader in(*source, file, at, &unknown);
         in.set_origins(node.inkwell_origins);
         auto look = render::parse_look(styles, in, false);
         if (!look) {
@@ -51,10 +87,7 @@ parse_node_looks(const render::StyleLibrary& styles, const assets::Model& model,
         }
         in.warn_unread();
         for (std::string& w : unknown) {
-            // A key a parent set is inherited by its children: say it once.
-            if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) {
-                warnings.push_back(std::move(w));
-            }
+            add_once(warnings, std::move(w)); // a parent's key is inherited by its children
         }
         looks[i] = std::move(*look);
     }
@@ -66,13 +99,19 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     if (!model) {
         return model.error();
     }
+    return add_model(app, *model, path);
+}
+
+Result<LevelInfo> add_model(App& app, const assets::Model& model, const std::filesystem::path& path,
+                            UnknownStyle unknown) {
     render::Renderer& renderer = app.renderer();
     LevelInfo info;
     info.name = path.stem().string();
-    info.warnings = model->warnings;
+    info.warnings = model.warnings;
 
     // Each node's look, read once (its parts share it) by the application's style library.
-    auto looks = parse_node_looks(app.styles(), *model, path.filename().string(), info.warnings);
+    auto looks =
+        parse_node_looks(app.styles(), model, path.filename().string(), info.warnings, unknown);
     if (!looks) {
         return looks.error();
     }
@@ -80,18 +119,18 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     // One texture per (image, sampler) pair the materials use.
     std::vector<std::pair<std::pair<std::int32_t, scene::SamplerData>, TextureHandle>> textures;
     std::vector<MaterialHandle> materials;
-    materials.reserve(model->materials.size());
-    for (const scene::MaterialData& m : model->materials) {
+    materials.reserve(model.materials.size());
+    for (const scene::MaterialData& m : model.materials) {
         TextureHandle texture;
         const std::int32_t image = m.base_color_image;
-        if (image >= 0 && static_cast<std::size_t>(image) < model->images.size()) {
+        if (image >= 0 && static_cast<std::size_t>(image) < model.images.size()) {
             auto found = std::find_if(textures.begin(), textures.end(), [&](const auto& t) {
                 return t.first.first == image && same_sampler(t.first.second, m.sampler);
             });
             if (found != textures.end()) {
                 texture = found->second;
             } else {
-                auto uploaded = renderer.add_texture(model->images[static_cast<std::size_t>(image)],
+                auto uploaded = renderer.add_texture(model.images[static_cast<std::size_t>(image)],
                                                      true, m.sampler);
                 if (!uploaded) {
                     return uploaded.error();
@@ -107,8 +146,8 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
         materials.push_back(*handle);
     }
     std::vector<MeshHandle> meshes;
-    meshes.reserve(model->meshes.size());
-    for (const scene::MeshData& mesh : model->meshes) {
+    meshes.reserve(model.meshes.size());
+    for (const scene::MeshData& mesh : model.meshes) {
         if (mesh.vertices.empty() || mesh.indices.empty()) {
             meshes.push_back(MeshHandle{}); // nothing to draw; import skips invalid handles
             continue;
@@ -121,7 +160,7 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
     }
     assets::ModelHandles handles{meshes, materials, renderer.default_material()};
     auto imported =
-        assets::import_scene(app.world(), *model, handles, std::nullopt,
+        assets::import_scene(app.world(), model, handles, std::nullopt,
                              [&looks](ecs::World& world, ecs::Entity e, std::uint32_t node) {
                                  if ((*looks)[node]) {
                                      render::apply_look(*(*looks)[node], world, e);
@@ -131,10 +170,10 @@ Result<LevelInfo> load_model(App& app, const std::filesystem::path& path) {
         return imported.error();
     }
     info.entities = scene::subtree(app.world(), imported->root);
-    info.triangles = model->triangle_count;
+    info.triangles = model.triangle_count;
     info.has_camera = imported->camera != ecs::NULL_ENTITY;
-    info.camera_target = (model->bounds_min + model->bounds_max) * 0.5f;
-    if (model->triangle_count == 0) {
+    info.camera_target = (model.bounds_min + model.bounds_max) * 0.5f;
+    if (model.triangle_count == 0) {
         info.warnings.push_back(path.filename().string() +
                                 ": the scene draws nothing; rendering the background");
     }

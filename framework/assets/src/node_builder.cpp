@@ -138,6 +138,7 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         node.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
         node.transform = node_transform(src, path, diag);
         node.camera = src.camera;
+        node.extras = to_json(src.extras);
         if (const int light = node_light(src); light >= 0) {
             node.light = light_index[static_cast<std::size_t>(light)];
         }

@@ -211,4 +211,58 @@ TEST_F(Extras, BadValuesAreErrorsWithThePathOfTheNodeThatWroteThem) {
     EXPECT_EQ(l.error().exit_code(), 2);
 }
 
+TEST_F(Extras, UnregisteredStylesAreRefusedOrDrawnAsTheDefaultWithOneWarning) {
+    // A root in a style no plugin registered, with its own key and an outline; a child inherits
+    // it, a grandchild picks a registered style.
+    Result<Model> model = load({{"inkwell",
+                                 {{"style", "hatch"},
+                                  {"hatch_scale", 2.0},
+                                  {"outline", {{"method", "edges"}, {"width", 1.5}}}}}},
+                               nullptr, {{"inkwell", {{"style", "cel-bands"}}}});
+    ASSERT_TRUE(model) << model.error().message;
+    auto refused = looks(*model);
+    ASSERT_FALSE(refused) << "the default: a misspelt style is an error";
+    EXPECT_NE(refused.error().message.find("/nodes/0/extras/inkwell/style: unknown style "
+                                           "\"hatch\""),
+              std::string::npos)
+        << refused.error().message;
+
+    m_warnings.clear();
+    auto l =
+        app::parse_node_looks(m_styles, *model, "x.gltf", m_warnings, app::UnknownStyle::Plain);
+    ASSERT_TRUE(l) << l.error().message;
+    // One warning for the style, none for its keys where it is missing; the grandchild in a
+    // registered style inherits hatch_scale, a key cel-bands does not know.
+    ASSERT_EQ(m_warnings.size(), 2u);
+    EXPECT_NE(m_warnings[1].find("hatch_scale"), std::string::npos) << m_warnings[1];
+    EXPECT_EQ(m_warnings[0], "x.gltf: style \"hatch\" is not registered (registered: plain, "
+                             "cel-rgb, cel-hsl, cel-bands); its nodes are drawn as plain");
+    for (int node : {0, 1}) {
+        ASSERT_TRUE((*l)[node] && (*l)[node]->style && (*l)[node]->outline) << node;
+        EXPECT_EQ(applied(*(*l)[node]).first, "plain") << node;
+        EXPECT_EQ((*l)[node]->outline->method, scene::OutlineMethod::Edges) << "outline kept";
+        EXPECT_FLOAT_EQ((*l)[node]->outline->width, 1.5f);
+    }
+    ASSERT_TRUE((*l)[2] && (*l)[2]->style);
+    EXPECT_EQ(applied(*(*l)[2]).first, "cel-bands") << "a registered style is read as usual";
+}
+
+TEST_F(Extras, EachNodeKeepsItsOwnExtras) {
+    // Keys that are not Inkwell's stay readable for the application (the game's collide and
+    // spawn); only the node's own extras, nothing inherited.
+    Result<Model> model = load({{"collide", false}, {"inkwell", {{"style", "cel-hsl"}}}},
+                               {{"spawn", true}, {"note", "caf\xc3\xa9"}, {"n", 2.5}});
+    ASSERT_TRUE(model) << model.error().message;
+    ASSERT_EQ(model->nodes.size(), 3u);
+    const json& root = model->nodes[0].extras;
+    EXPECT_EQ(root["collide"], false);
+    EXPECT_EQ(root["inkwell"]["style"], "cel-hsl");
+    const json& child = model->nodes[1].extras;
+    EXPECT_EQ(child["spawn"], true);
+    EXPECT_EQ(child["note"], "caf\xc3\xa9");
+    EXPECT_DOUBLE_EQ(child["n"].get<double>(), 2.5);
+    EXPECT_FALSE(child.contains("collide")) << "extras are not inherited";
+    EXPECT_TRUE(model->nodes[2].extras.is_null()) << "no extras: null";
+}
+
 } // namespace

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace ink::platform {
@@ -41,6 +42,8 @@ struct AppOptions {
     const timing::Clock* clock = nullptr; ///< injectable clock (tests, captures); default steady
     std::string pipeline_cache;           ///< "" default location, "none" off
     bool hud = false;                     ///< statistics overlay (F1 toggles it in a window)
+    /// The window key that toggles the HUD; nullopt: none (the application binds its own).
+    std::optional<platform::Key> hud_key = platform::Key::F1;
 };
 
 /// World resource: frame time as the systems see it.

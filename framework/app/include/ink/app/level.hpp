@@ -42,12 +42,26 @@ Result<LevelInfo> load_level(App& app, const std::filesystem::path& path);
 /// A scene with nothing to draw loads, with a warning.
 Result<LevelInfo> load_model(App& app, const std::filesystem::path& path);
 
+/// What loading a model does with a node whose extras name a style the app has not registered.
+enum class UnknownStyle {
+    Refuse, ///< an error naming the node (a misspelt style is caught)
+    Plain,  ///< the default style, one warning per style name (a level made for styles this
+            ///< application lacks still loads, and picks up its look once they are added)
+};
+
+/// load_model for a model already loaded by assets::load_gltf from `path` (an application that
+/// also reads the Model itself, as the game reads collision meshes and extras, loads it once).
+Result<LevelInfo> add_model(App& app, const assets::Model& model, const std::filesystem::path& path,
+                            UnknownStyle unknown = UnknownStyle::Refuse);
+
 /// Each node's look from its effective `extras.inkwell` (nullopt where it has none), read by the
 /// style library; `file` names the model in messages. Warnings (unknown keys, each once) are
-/// appended to `warnings`.
+/// appended to `warnings`. With UnknownStyle::Plain a node naming an unregistered style keeps
+/// only its outline and gets the default style (its other keys belong to that style, unread).
 Result<std::vector<std::optional<render::ObjectLook>>>
 parse_node_looks(const render::StyleLibrary& styles, const assets::Model& model,
-                 const std::string& file, std::vector<std::string>& warnings);
+                 const std::string& file, std::vector<std::string>& warnings,
+                 UnknownStyle unknown = UnknownStyle::Refuse);
 
 /// load_level for .json, load_model for .gltf / .glb; other extensions are an error.
 Result<LevelInfo> load_scene_file(App& app, const std::filesystem::path& path);

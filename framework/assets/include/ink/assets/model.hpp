@@ -40,6 +40,9 @@ struct Node {
     /// Where each key of `inkwell` came from: relative pointer ("/shades", "/outline/width") to
     /// the JSON pointer of the extras object that set it (for messages).
     std::shared_ptr<const JsonReader::Origins> inkwell_origins;
+    /// The node's own `extras` as written (null when it has none; not inherited), for keys that
+    /// are the application's rather than Inkwell's (the sample game's `collide` and `spawn`).
+    nlohmann::json extras;
 };
 
 /// A glTF scene: the nodes at its roots.
