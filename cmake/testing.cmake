@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 # ink_add_test(<name> SOURCES ... LIBS ... [LABEL unit|loader|gpu|window|tool] [TIMEOUT s])
 # One GoogleTest executable; each TEST becomes a ctest entry carrying the label:
 #   unit   CPU only, fast          loader  reads the glTF corpora
+#   soak   long runs (memory stays flat)
 #   gpu    renders on lavapipe     window  opens a window (Xvfb)
 #   tool   runs a built executable end to end (GPU)
 # One label per executable: gtest_discover_tests cannot carry a list-valued property.

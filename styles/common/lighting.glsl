@@ -1,6 +1,11 @@
 // The paper's lighting: per light, C_bright += DFO * (L_diff * diffuse + L_spec * specular +
 // L_amb) with the diffuse fall-off DFO = min(k / r^2, 1) (1 for directional lights), Lambert
 // diffuse and Phong specular. Needs frame.glsl.
+//
+// The light count is a parameter, not read here from the frame uniforms: Mesa 22.3's lavapipe
+// "inlines" uniform values that control loops and recompiles the fragment shader with them at
+// every command buffer, leaking the old code (about 650 KB a frame) and costing milliseconds.
+// The vertex shader reads the count and passes it as a flat varying (docs/perf.md, "Soak").
 #ifndef INK_LIGHTING_GLSL
 #define INK_LIGHTING_GLSL
 
@@ -10,9 +15,8 @@ struct LightSum {
     vec3 specular; // sum of DFO * L_spec * specular
 };
 
-LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir) {
+LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
     LightSum sum = LightSum(vec3(0.0), vec3(0.0));
-    int count = int(frame.params.z);
     float shininess = frame.params.y;
     for (int i = 0; i < count; ++i) {
         GpuLight light = frame.lights[i];

@@ -8,6 +8,7 @@ layout(location = 1) in vec3 v_world_normal;
 layout(location = 2) in vec3 v_view_normal;
 layout(location = 3) in vec2 v_uv;
 layout(location = 4) flat in uint v_object;
+layout(location = 5) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
@@ -48,7 +49,7 @@ vec3 surface_normal() {
 // The paper's lighting at this fragment, seen from the camera.
 LightSum surface_light(vec3 n) {
     vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
-    return gather_light(v_world_pos, n, view_dir);
+    return gather_light(v_world_pos, n, view_dir, v_light_count);
 }
 
 // Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials

@@ -15,6 +15,7 @@ layout(location = 1) out vec3 v_world_normal;
 layout(location = 2) out vec3 v_view_normal;
 layout(location = 3) out vec2 v_uv;
 layout(location = 4) flat out uint v_object;
+layout(location = 5) flat out int v_light_count; // see lighting.glsl: not read per fragment
 
 void main() {
     vec4 world = objects[gl_InstanceIndex].model * vec4(a_position, 1.0);
@@ -23,5 +24,6 @@ void main() {
     v_view_normal = mat3(frame.view) * v_world_normal;
     v_uv = a_uv;
     v_object = gl_InstanceIndex;
+    v_light_count = int(frame.params.z);
     gl_Position = frame.view_proj * world;
 }

@@ -29,8 +29,8 @@ BuiltMeshes build_meshes(const tinygltf::Model& model, const JsonPrepass& prepas
 void build_materials(const ParsedGltf& parsed, const JsonPrepass& prepass,
                      const LoadOptions& options, Diagnostics& diag, Model& out);
 
-/// Nodes (transforms, hierarchy, cameras, lights, extras styles), scenes, mirrored meshes for
-/// negative-determinant nodes, world bounds and triangle count. Takes the built meshes.
+/// Nodes (transforms, hierarchy, cameras, lights, extras styles), scenes, world bounds and
+/// triangle count. Takes the built meshes.
 void build_nodes(const tinygltf::Model& model, BuiltMeshes meshes, Diagnostics& diag, Model& out);
 
 } // namespace ink::assets::detail

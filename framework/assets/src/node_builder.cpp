@@ -2,7 +2,6 @@
 #include "inkwell_extras.hpp"
 #include "validate.hpp"
 
-#include <ink/assets/mesh_processing.hpp>
 #include <ink/scene/hierarchy.hpp>
 
 #include <glm/gtc/quaternion.hpp>
@@ -10,7 +9,6 @@
 
 #include <cmath>
 #include <deque>
-#include <map>
 #include <string>
 
 namespace ink::assets::detail {
@@ -158,14 +156,14 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
     }
 
     // Parents before children (validate_nodes proved the graph is a forest): world matrices,
-    // inherited styles, mirrored meshes.
+    // inherited styles. A mirroring (negative-determinant) node draws its meshes as they are: the
+    // renderer flips the front face for it from the live world matrix (KEY_FRONT_CLOCKWISE).
     std::deque<std::uint32_t> queue;
     for (std::size_t i = 0; i < out.nodes.size(); ++i) {
         if (out.nodes[i].parent < 0) {
             queue.push_back(static_cast<std::uint32_t>(i));
         }
     }
-    std::map<std::uint32_t, std::uint32_t> mirrored;
     while (!queue.empty()) {
         const std::uint32_t i = queue.front();
         queue.pop_front();
@@ -180,21 +178,6 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         }
         apply_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node.style,
                              node.outline, diag);
-        if (glm::determinant(glm::mat3(node.world)) < 0.0f) {
-            // Mirrored in world space: draw copies with reversed winding so front faces stay
-            // counter-clockwise on screen (glTF 2.0, 3.7.4).
-            for (std::uint32_t& mesh : node.meshes) {
-                auto [it, inserted] = mirrored.try_emplace(mesh, 0u);
-                if (inserted) {
-                    scene::MeshData copy = out.meshes[mesh];
-                    reverse_winding(copy);
-                    copy.name += " (mirrored)";
-                    it->second = static_cast<std::uint32_t>(out.meshes.size());
-                    out.meshes.push_back(std::move(copy));
-                }
-                mesh = it->second;
-            }
-        }
         for (std::uint32_t child : node.children) {
             queue.push_back(child);
         }

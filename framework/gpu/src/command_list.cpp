@@ -158,6 +158,7 @@ void CommandList::bind_transient_set(std::uint32_t slot, std::span<const SetWrit
     info.pSetLayouts = &layout;
     VkDescriptorSet set = VK_NULL_HANDLE;
     INK_VK_CHECK(vkAllocateDescriptorSets(d.device, &info, &set));
+    ++d.frame().transient_sets;
     write_set(d, set, slot, writes);
     vkCmdBindDescriptorSets(vk(m_cmd), VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout.get(),
                             slot, 1, &set, 0, nullptr);

@@ -233,6 +233,23 @@ bool Device::validation_enabled() const {
     return m_impl->context->validation_enabled();
 }
 
+LiveObjects Device::live_objects() const {
+    const DeviceImpl& d = *m_impl;
+    const AllocatorStats memory = d.allocator->stats();
+    LiveObjects live;
+    live.memory_allocations = memory.blocks;
+    live.memory_bytes = memory.block_bytes;
+    live.buffers = static_cast<std::uint32_t>(d.buffers.live());
+    live.images = static_cast<std::uint32_t>(d.images.live());
+    live.descriptor_sets = static_cast<std::uint32_t>(d.sets.live() + d.retired_sets.size());
+    for (const FrameSlot& f : d.frames) {
+        live.descriptor_sets += f.transient_sets;
+    }
+    live.retired = static_cast<std::uint32_t>(d.retired_buffers.size() + d.retired_images.size() +
+                                              d.retired_sets.size());
+    return live;
+}
+
 Result<BufferId> Device::create_buffer(const BufferDesc& desc) {
     DeviceImpl& d = *m_impl;
     INK_CHECK(desc.size > 0, "buffer size must be positive");

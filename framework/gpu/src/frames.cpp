@@ -119,6 +119,7 @@ Result<CommandList*> Device::begin_frame() {
 
     INK_VK_TRY(vkResetCommandPool(d.device, f.pool.get(), 0));
     INK_VK_TRY(vkResetDescriptorPool(d.device, f.descriptors.get(), 0));
+    f.transient_sets = 0;
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     INK_VK_TRY(vkBeginCommandBuffer(f.cmd, &begin));

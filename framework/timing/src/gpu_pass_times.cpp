@@ -65,7 +65,14 @@ std::optional<std::uint64_t> GpuPassTimes::begin_frame(std::uint64_t frame_index
     if (!m_supported) {
         return std::nullopt;
     }
-    return std::exchange(m_slots[slot(frame_index)], frame_index);
+    const auto due = std::exchange(m_slots[slot(frame_index)], frame_index);
+    // Frames begun elsewhere (a screenshot's own device frame) shift the slots: a pending frame
+    // older than one already resolved can no longer be recorded in order. It is lost.
+    if (due && m_last_resolved && *due <= *m_last_resolved) {
+        ++m_frames_unavailable;
+        return std::nullopt;
+    }
+    return due;
 }
 
 std::size_t GpuPassTimes::slot(std::uint64_t frame_index) const {

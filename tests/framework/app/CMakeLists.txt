@@ -1,5 +1,12 @@
 ink_add_test(app_tests
     SOURCES app_test.cpp
-    LIBS ink::app ink::gpu Vulkan::Vulkan nlohmann_json::nlohmann_json
+    LIBS ink::app ink::gpu ink::test_gltf Vulkan::Vulkan nlohmann_json::nlohmann_json
     LABELS gpu
     TIMEOUT 300)
+
+# Long-run memory: label `soak` (ctest -L soak); 20,000 cheap frames, about a minute on lavapipe.
+ink_add_test(app_soak_tests
+    SOURCES soak_test.cpp
+    LIBS ink::app ink::gpu
+    LABELS soak
+    TIMEOUT 900)

@@ -1,12 +1,9 @@
 # Asset tests. `unit`: everything built from files the tests generate. `loader`: the corpora
 # under ../shared/corpus/ and /usr/share/assimp/models/glTF2/, each file in a child process.
-# zlib writes the test PNGs (including a real decompression bomb); Debian: zlib1g-dev.
-find_package(ZLIB REQUIRED)
 ink_add_test(assets_tests
     SOURCES
         extras_test.cpp
         geometry_test.cpp
-        gltf_writer.cpp
         image_decoder_test.cpp
         limits_test.cpp
         materials_test.cpp
@@ -14,7 +11,7 @@ ink_add_test(assets_tests
         scene_import_test.cpp
         security_test.cpp
         validation_test.cpp
-    LIBS ink::assets nlohmann_json::nlohmann_json PkgConfig::OIIO ZLIB::ZLIB
+    LIBS ink::assets ink::test_gltf nlohmann_json::nlohmann_json PkgConfig::OIIO
     LABELS unit
     TIMEOUT 300)
 # White-box tests call the tinygltf bridge directly to prove its exception guard.

@@ -1,8 +1,7 @@
 // Inkwell's style schema in node extras (docs/assets.md): values, inheritance, unknown keys
 // warn, bad values are errors naming the JSON path.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,7 @@
 // Geometry through the loader: triangulation, generated and outline normals, NaN handling,
 // negative-determinant nodes, bounds, cameras and lights. All files are generated.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -77,9 +76,11 @@ TEST_F(Geometry, NormalsAreGeneratedWhenMissing) {
     expect_near(mesh.bounds_max, glm::vec3(0.5f));
 }
 
-// World-space winding agrees with the world-space normal for every triangle a node draws.
+// World-space winding agrees with the world-space normal for every triangle a node draws, once
+// the renderer's front-face flip for mirroring nodes (negative determinant) is applied.
 void expect_front_faces_outward(const Model& model, const Node& node) {
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(node.world)));
+    const float flip = glm::determinant(glm::mat3(node.world)) < 0.0f ? -1.0f : 1.0f;
     for (std::uint32_t m : node.meshes) {
         const scene::MeshData& mesh = model.meshes[m];
         for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
@@ -92,12 +93,14 @@ void expect_front_faces_outward(const Model& model, const Node& node) {
             }
             const glm::vec3 winding = glm::cross(p[1] - p[0], p[2] - p[0]);
             const glm::vec3 normal = normal_matrix * mesh.vertices[mesh.indices[t]].normal;
-            EXPECT_GT(glm::dot(winding, normal), 0.0f) << node.name << " draws a back face";
+            EXPECT_GT(flip * glm::dot(winding, normal), 0.0f) << node.name << " draws a back face";
         }
     }
 }
 
-TEST_F(Geometry, NegativeScaleNodesDrawMirroredWinding) {
+// Issue 13: mirroring nodes draw the authored mesh (no reversed copy): the renderer flips the
+// front face from the world matrix, and flipping in both places drew the inside faces.
+TEST_F(Geometry, NegativeScaleNodesShareTheAuthoredMesh) {
     GltfWriter w;
     const int pos = w.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     const int nrm = w.normals({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
@@ -115,10 +118,12 @@ TEST_F(Geometry, NegativeScaleNodesDrawMirroredWinding) {
     for (const Node& node : model.nodes) {
         expect_front_faces_outward(model, node);
     }
-    EXPECT_NE(model.nodes[1].meshes, model.nodes[0].meshes);
-    EXPECT_EQ(model.nodes[2].meshes, model.nodes[1].meshes) << "one mirrored copy, shared";
-    EXPECT_EQ(model.nodes[4].meshes, model.nodes[0].meshes) << "two mirrors cancel";
-    EXPECT_EQ(model.meshes.size(), 2u);
+    EXPECT_EQ(model.meshes.size(), 1u) << "no mirrored copies";
+    EXPECT_EQ(model.nodes[1].meshes, model.nodes[0].meshes);
+    EXPECT_EQ(model.nodes[2].meshes, model.nodes[0].meshes);
+    EXPECT_EQ(model.nodes[4].meshes, model.nodes[0].meshes);
+    EXPECT_LT(glm::determinant(glm::mat3(model.nodes[1].world)), 0.0f);
+    EXPECT_GT(glm::determinant(glm::mat3(model.nodes[4].world)), 0.0f) << "two mirrors cancel";
     EXPECT_LT(model.nodes[2].transform.scale.x * model.nodes[2].transform.scale.y *
                   model.nodes[2].transform.scale.z,
               0.0f);

@@ -1,6 +1,5 @@
-#include "gltf_writer.hpp"
-
 #include <ink/assets/image_decoder.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

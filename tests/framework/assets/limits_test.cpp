@@ -1,9 +1,9 @@
 // Untrusted input must not exhaust the stack or memory, and nothing from tinygltf may escape:
 // deep JSON, huge declared sizes, tinygltf's exceptions, and images tinygltf must not decode.
-#include "gltf_writer.hpp"
 #include "tinygltf_bridge.hpp"
 
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

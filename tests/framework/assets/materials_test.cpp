@@ -1,7 +1,6 @@
 // Materials and textures through the loader, with generated PNGs.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

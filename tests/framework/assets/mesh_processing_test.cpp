@@ -1,6 +1,5 @@
-#include "gltf_writer.hpp"
-
 #include <ink/assets/mesh_processing.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,9 @@
 // Import of a loaded glTF scene into the ECS.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/assets/scene_import.hpp>
 #include <ink/scene/hierarchy.hpp>
 #include <ink/scene/transform_system.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -95,10 +94,11 @@ TEST_F(SceneImport, NodesBecomeEntitiesWithTheirComponents) {
     EXPECT_FLOAT_EQ(world.get<scene::Camera>(s.nodes[2]).yfov, 0.7f);
     EXPECT_TRUE(world.has<scene::Light>(s.nodes[3]));
 
-    // The mirrored node draws the reversed-winding copy, with the default material.
+    // The mirrored node draws the authored mesh (the renderer flips its front face), with the
+    // default material.
     const scene::Renderable& mirror = world.get<scene::Renderable>(s.nodes[4]);
     EXPECT_EQ(mirror.mesh, meshes[model.nodes[4].meshes[0]]);
-    EXPECT_NE(model.nodes[4].meshes[0], model.nodes[6].meshes[0]);
+    EXPECT_EQ(model.nodes[4].meshes[0], model.nodes[6].meshes[0]);
     EXPECT_EQ(mirror.material, (MaterialHandle{999, 1}));
     EXPECT_FALSE(world.has<scene::Style>(s.nodes[4]));
 }

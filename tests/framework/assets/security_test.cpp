@@ -1,10 +1,10 @@
 // The known holes of Debian 12's tinygltf 2.7.0 and OpenImageIO 2.4.7, each closed by the loader
 // and proven here with files the test writes. Traversal is checked by the files actually
 // opened: the loader's own open hook, and inotify on the folder around the model.
-#include "gltf_writer.hpp"
 #include "tinygltf_bridge.hpp"
 
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

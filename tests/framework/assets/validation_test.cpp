@@ -1,8 +1,7 @@
 // Inkwell's own validation, one generated file per rule (the validator corpus repeats these on
 // real files in corpus_test.cpp): every refusal is exit code 2 and names the JSON path.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

@@ -56,6 +56,24 @@ TEST(GpuPassTimes, MasksToValidBitsAndSurvivesACounterWrap) {
     EXPECT_EQ(gpu.last_ms("scene"), 2.0);
 }
 
+// Issue 13: a device frame the profiler never saw (a screenshot between App frames) shifts the
+// slots; the frame stranded in the other slot is counted unavailable instead of being handed
+// back out of order (which failed the increasing-order check and aborted).
+TEST(GpuPassTimes, SkippedFrameIndicesStrandNoFrameOutOfOrder) {
+    GpuPassTimes gpu({"scene"}, 1.0, 64, true);
+    const std::array<std::uint64_t, 2> ticks = {0, 1000};
+    EXPECT_EQ(gpu.begin_frame(1), std::nullopt);
+    EXPECT_EQ(gpu.begin_frame(2), std::nullopt);
+    // Frame 3 ran without this object (a screenshot).
+    EXPECT_EQ(gpu.begin_frame(4), std::optional<std::uint64_t>(2));
+    gpu.record(2, ticks);
+    EXPECT_EQ(gpu.begin_frame(5), std::nullopt) << "frame 1 cannot follow frame 2";
+    EXPECT_EQ(gpu.frames_unavailable(), 1u);
+    EXPECT_EQ(gpu.begin_frame(6), std::optional<std::uint64_t>(4));
+    gpu.record(4, ticks);
+    EXPECT_EQ(gpu.frames_recorded(), 2u);
+}
+
 TEST(GpuPassTimes, NoTimestampSupportIsUnavailableNotZero) {
     for (const auto& gpu : {GpuPassTimes(PASSES, 1.0, 64, false),  // no support
                             GpuPassTimes(PASSES, 1.0, 0, true)}) { // queue with 0 valid bits

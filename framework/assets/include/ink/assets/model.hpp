@@ -23,9 +23,8 @@ struct Node {
     glm::mat4 world{1.0f};      ///< the parent chain applied (at load time)
     std::int32_t parent = -1;   ///< index into Model::nodes, -1 for a root
     std::vector<std::uint32_t> children;
-    /// Model::meshes this node draws, one per glTF primitive. Under a negative-determinant
-    /// world matrix these are the mirrored variants (winding reversed), so every mesh drawn
-    /// has counter-clockwise front faces in world space.
+    /// Model::meshes this node draws, one per glTF primitive, as authored: under a mirroring
+    /// (negative-determinant) world matrix the renderer flips the front face, not the loader.
     std::vector<std::uint32_t> meshes;
     std::int32_t camera = -1; ///< index into Model::cameras, -1 for none
     std::int32_t light = -1;  ///< index into Model::lights (KHR_lights_punctual), -1 for none
@@ -44,7 +43,7 @@ struct SceneNodes {
 
 /// A loaded, validated glTF file.
 struct Model {
-    std::vector<scene::MeshData> meshes;        ///< one per drawable glTF primitive (+ mirrored)
+    std::vector<scene::MeshData> meshes;        ///< one per drawable glTF primitive
     std::vector<scene::MaterialData> materials; ///< MeshData::material indexes these
     std::vector<scene::ImageData> images;       ///< decoded base colour images (RGBA8, sRGB)
     std::vector<Node> nodes;

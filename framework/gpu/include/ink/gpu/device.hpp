@@ -46,6 +46,18 @@ struct CompletedTimestamps {
     std::vector<std::uint64_t> ticks; ///< in write_timestamp() order; raw device ticks
 };
 
+/// GPU objects alive now (soak tests and leak checks: flat over a long run).
+struct LiveObjects {
+    std::uint32_t memory_allocations = 0; ///< VkDeviceMemory objects (allocator blocks)
+    std::uint64_t memory_bytes = 0;       ///< bytes in those allocations
+    std::uint32_t buffers = 0;
+    std::uint32_t images = 0;
+    /// Descriptor sets allocated: persistent ones (alive or awaiting deferred release) plus the
+    /// transient sets each frame slot holds until its pool is reset.
+    std::uint32_t descriptor_sets = 0;
+    std::uint32_t retired = 0; ///< objects awaiting deferred destruction
+};
+
 /// Frames recorded at once on the CPU while the GPU works on earlier ones.
 inline constexpr std::uint32_t FRAMES_IN_FLIGHT = 2;
 
@@ -68,6 +80,8 @@ class Device {
     /// Validation warnings + errors seen so far (0 when validation is off).
     [[nodiscard]] std::uint32_t validation_messages() const;
     [[nodiscard]] bool validation_enabled() const;
+    /// Counts of live GPU objects (cheap; no Vulkan calls).
+    [[nodiscard]] LiveObjects live_objects() const;
 
     // Resources ------------------------------------------------------------------------------
     Result<BufferId> create_buffer(const BufferDesc& desc);

@@ -43,7 +43,9 @@ class GpuPassTimes {
     /// Call when starting to record frame `frame_index` (strictly increasing), after waiting
     /// for its slot's fence. Returns the earlier frame whose queries that slot holds and whose
     /// results should be read now (frame_index - frames_in_flight in steady state), or nullopt
-    /// while the slot is unused or when timestamps are unsupported.
+    /// while the slot is unused or when timestamps are unsupported. A frame index that skips
+    /// (frames submitted without a begin_frame() here) can leave a slot holding a frame older
+    /// than one already recorded: that frame is counted unavailable and not handed back.
     std::optional<std::uint64_t> begin_frame(std::uint64_t frame_index);
     /// The query-pool slot frame `frame_index` uses.
     [[nodiscard]] std::size_t slot(std::uint64_t frame_index) const;

@@ -60,6 +60,8 @@ class Pool {
         m_free.push_back(h.index);
         return out;
     }
+    /// Slots holding a value.
+    [[nodiscard]] std::size_t live() const { return m_slots.size() - m_free.size(); }
     template <class F>
     void for_each(F&& f) {
         for (Slot& s : m_slots) {
@@ -114,8 +116,9 @@ struct FrameSlot {
     OwnedFence fence;
     OwnedDescriptorPool descriptors;
     OwnedQueryPool queries;
-    std::uint64_t serial = 0;     ///< serial of the frame last submitted in this slot
-    std::uint32_t timestamps = 0; ///< timestamps written by that frame
+    std::uint64_t serial = 0;         ///< serial of the frame last submitted in this slot
+    std::uint32_t timestamps = 0;     ///< timestamps written by that frame
+    std::uint32_t transient_sets = 0; ///< sets allocated from `descriptors` since its reset
     bool submitted = false;
 };
 

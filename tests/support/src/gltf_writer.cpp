@@ -1,4 +1,4 @@
-#include "gltf_writer.hpp"
+#include <ink/test/gltf_writer.hpp>
 
 #include <array>
 #include <atomic>
