@@ -18,9 +18,13 @@ using nlohmann::json;
 // a million `{}` materials (2 KiB each in tinygltf) from becoming gigabytes.
 constexpr std::uint64_t PARSE_BUDGET_BYTES = 256ull << 20;
 
-constexpr std::array<std::string_view, 5> SUPPORTED_EXTENSIONS = {
-    "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform",
-    "KHR_materials_emissive_strength", "KHR_materials_pbrSpecularGlossiness"};
+constexpr std::array<std::string_view, 6> SUPPORTED_EXTENSIONS = {
+    "KHR_lights_punctual",
+    "KHR_materials_unlit",
+    "KHR_texture_transform",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_pbrSpecularGlossiness",
+    "KHR_mesh_quantization"};
 
 constexpr std::array<std::string_view, 7> ACCESSOR_TYPES = {"SCALAR", "VEC2", "VEC3", "VEC4",
                                                             "MAT2",   "MAT3", "MAT4"};
@@ -120,6 +124,22 @@ std::optional<std::uint64_t> normalize_data_uri(json& uri, const std::string& pa
     return size;
 }
 
+// Whether some bufferView names buffer `index`.
+bool buffer_in_use(const json& doc, std::size_t index) {
+    auto views = doc.find("bufferViews");
+    if (views == doc.end() || !views->is_array()) {
+        return false;
+    }
+    return std::any_of(views->begin(), views->end(), [&](const json& view) {
+        if (!view.is_object()) {
+            return false;
+        }
+        auto buffer = view.find("buffer");
+        return buffer != view.end() && buffer->is_number_unsigned() &&
+               buffer->get<std::uint64_t>() == index;
+    });
+}
+
 void check_buffers(json& doc, bool glb, std::optional<std::uint64_t> bin_bytes,
                    const FolderJail& jail, const LoadOptions& options, bool& changed,
                    Diagnostics& diag) {
@@ -150,6 +170,15 @@ void check_buffers(json& doc, bool glb, std::optional<std::uint64_t> bin_bytes,
             continue;
         }
         auto uri = buffer.find("uri");
+        if (uri == buffer.end() && glb && i != 0 && !buffer_in_use(doc, i)) {
+            // A placeholder (glTF 2.0, 5.10): nothing reads it. tinygltf would look for its bytes
+            // in the BIN chunk; its copy gets one byte instead.
+            diag.warn(path, "no uri and no bufferView uses it; ignored");
+            buffer["uri"] = "data:application/octet-stream;base64,AA==";
+            buffer["byteLength"] = 1;
+            changed = true;
+            continue;
+        }
         if (uri == buffer.end()) {
             if (!glb) {
                 diag.error(path, "no uri, and the file is not a GLB: the buffer has no bytes");

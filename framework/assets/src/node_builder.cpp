@@ -16,14 +16,32 @@ namespace {
 
 // A glTF matrix as TRS (scene::decompose puts a reflection in scale.x). Shear and projection
 // cannot be represented: warned.
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            if (!std::isfinite(m[c][r])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 scene::Transform decompose_matrix(const std::vector<double>& m, const std::string& path,
-                                  Diagnostics& diag) {
+                                  const std::string& name, Diagnostics& diag) {
     float values[16];
     for (int i = 0; i < 16; ++i) {
         values[i] = static_cast<float>(m[static_cast<std::size_t>(i)]);
     }
     const glm::mat4 matrix = glm::make_mat4(values); // glTF is column-major, as glm
     const scene::Transform t = scene::decompose(matrix);
+    if (!finite(scene::local_matrix(t))) {
+        // Finite numbers whose squares overflow (the scale is a vector length): not drawable.
+        diag.error(path + "/matrix", "node \"" + name +
+                                         "\" decomposes to NaN or infinity "
+                                         "(values too large for 32-bit floats)");
+        return t;
+    }
     const glm::mat4 back = scene::local_matrix(t);
     float error = 0.0f;
     float size = 1.0f;
@@ -41,9 +59,9 @@ scene::Transform decompose_matrix(const std::vector<double>& m, const std::strin
 }
 
 scene::Transform node_transform(const tinygltf::Node& node, const std::string& path,
-                                Diagnostics& diag) {
+                                const std::string& name, Diagnostics& diag) {
     if (node.matrix.size() == 16) {
-        return decompose_matrix(node.matrix, path, diag);
+        return decompose_matrix(node.matrix, path, name, diag);
     }
     scene::Transform t;
     if (node.translation.size() == 3) {
@@ -134,7 +152,7 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         Node& node = out.nodes[i];
         const std::string path = json_path("nodes", i);
         node.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
-        node.transform = node_transform(src, path, diag);
+        node.transform = node_transform(src, path, node.name, diag);
         node.camera = src.camera;
         if (const int light = node_light(src); light >= 0) {
             node.light = light_index[static_cast<std::size_t>(light)];
@@ -155,6 +173,9 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         diag.warn("/animations", "animations are ignored");
     }
 
+    if (diag.failed()) {
+        return;
+    }
     // Parents before children (validate_nodes proved the graph is a forest): world matrices,
     // inherited styles. A mirroring (negative-determinant) node draws its meshes as they are: the
     // renderer flips the front face for it from the live world matrix (KEY_FRONT_CLOCKWISE).
@@ -175,6 +196,12 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
             node.outline = parent.outline;
         } else {
             node.world = scene::local_matrix(node.transform);
+        }
+        if (!finite(node.world)) {
+            diag.error(json_path("nodes", i), "node \"" + node.name +
+                                                  "\": its world transform (the parent chain "
+                                                  "applied) holds NaN or infinity");
+            return;
         }
         apply_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node.style,
                              node.outline, diag);

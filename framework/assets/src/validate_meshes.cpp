@@ -7,25 +7,40 @@ namespace ink::assets::detail {
 namespace {
 
 constexpr int FLOAT = TINYGLTF_COMPONENT_TYPE_FLOAT;
+constexpr int BYTE = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int SHORT = TINYGLTF_COMPONENT_TYPE_SHORT;
 constexpr int USHORT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int UINT = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 
-// Whether an accessor format is allowed for a glTF 2.0 attribute semantic (core spec, 3.7.2.1;
-// KHR_mesh_quantization widens these but is never honoured, so files requiring it are refused).
-// Returns false for known semantics with a wrong format; unknown semantics pass.
-bool attribute_format_ok(const std::string& name, const tinygltf::Accessor& a) {
+bool is_8_or_16_bit(int component) {
+    return component == BYTE || component == UBYTE || component == SHORT || component == USHORT;
+}
+
+// Whether an accessor format is allowed for a glTF 2.0 attribute semantic: the core spec
+// (3.7.2.1), widened by KHR_mesh_quantization when the file uses it (`quantized`). Returns false
+// for known semantics with a wrong format; unknown semantics pass.
+bool attribute_format_ok(const std::string& name, const tinygltf::Accessor& a, bool quantized) {
     const bool float_or_norm =
         a.componentType == FLOAT ||
         (a.normalized && (a.componentType == UBYTE || a.componentType == USHORT));
-    if (name == "POSITION" || name == "NORMAL") {
-        return a.type == TINYGLTF_TYPE_VEC3 && a.componentType == FLOAT && !a.normalized;
+    // KHR_mesh_quantization: positions and UVs in any 8/16-bit type, normalized or not;
+    // normals and tangents in normalized signed bytes or shorts.
+    const bool any_quantized = quantized && is_8_or_16_bit(a.componentType);
+    const bool signed_normalized =
+        quantized && a.normalized && (a.componentType == BYTE || a.componentType == SHORT);
+    const bool plain_float = a.componentType == FLOAT && !a.normalized;
+    if (name == "POSITION") {
+        return a.type == TINYGLTF_TYPE_VEC3 && (plain_float || any_quantized);
+    }
+    if (name == "NORMAL") {
+        return a.type == TINYGLTF_TYPE_VEC3 && (plain_float || signed_normalized);
     }
     if (name == "TANGENT") {
-        return a.type == TINYGLTF_TYPE_VEC4 && a.componentType == FLOAT && !a.normalized;
+        return a.type == TINYGLTF_TYPE_VEC4 && (plain_float || signed_normalized);
     }
     if (name.starts_with("TEXCOORD_")) {
-        return a.type == TINYGLTF_TYPE_VEC2 && float_or_norm;
+        return a.type == TINYGLTF_TYPE_VEC2 && (float_or_norm || any_quantized);
     }
     if (name.starts_with("COLOR_")) {
         return (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) && float_or_norm;
@@ -68,6 +83,7 @@ void validate_primitive(const tinygltf::Model& model, const JsonPrepass& prepass
     if (prim.mode < TINYGLTF_MODE_POINTS || prim.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
         diag.error(path + "/mode", "mode " + std::to_string(prim.mode) + " is not 0..6");
     }
+    const bool quantized = prepass.extensions_used.contains("KHR_mesh_quantization");
     std::size_t vertex_count = 0;
     std::string first_attribute;
     for (const auto& [name, index] : prim.attributes) {
@@ -76,10 +92,15 @@ void validate_primitive(const tinygltf::Model& model, const JsonPrepass& prepass
         if (a == nullptr) {
             continue;
         }
-        if (!attribute_format_ok(name, *a)) {
+        if (!attribute_format_ok(name, *a, quantized)) {
+            std::string why = ", not a format glTF allows for " + name;
+            if (!quantized && attribute_format_ok(name, *a, true)) {
+                why += " (KHR_mesh_quantization would, but the file does not use it)";
+            } else if (!quantized) {
+                why += " (nor does KHR_mesh_quantization)";
+            }
             diag.error(where, "accessor " + std::to_string(index) + " is " +
-                                  format_name(a->type, a->componentType, a->normalized) +
-                                  ", not a format glTF allows for " + name);
+                                  format_name(a->type, a->componentType, a->normalized) + why);
         }
         if (!known_semantic(name)) {
             diag.warn(where, "unknown attribute semantic ignored");

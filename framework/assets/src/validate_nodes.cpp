@@ -205,9 +205,9 @@ void validate_nodes(const tinygltf::Model& model, const LoadOptions& options, Di
     }
     validate_hierarchy(model, options, diag);
     if (model.defaultScene != -1 && !valid_index(model.defaultScene, model.scenes.size())) {
-        // Harmless to recover from: every root node is shown instead.
-        diag.warn("/scene", "scene " + std::to_string(model.defaultScene) +
-                                " does not exist; showing every root node");
+        diag.error("/scene", "scene " + std::to_string(model.defaultScene) +
+                                 " does not exist (the file has " +
+                                 std::to_string(model.scenes.size()) + ")");
     }
     validate_cameras(model, diag);
     validate_lights(model, diag);

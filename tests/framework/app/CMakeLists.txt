@@ -1,5 +1,5 @@
 ink_add_test(app_tests
-    SOURCES app_test.cpp
+    SOURCES app_test.cpp gltf_render_test.cpp
     LIBS ink::app ink::gpu ink::test_gltf Vulkan::Vulkan nlohmann_json::nlohmann_json
     LABELS gpu
     TIMEOUT 300)

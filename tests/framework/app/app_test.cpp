@@ -5,15 +5,11 @@
 #include <ink/gpu/vulkan/context.hpp>
 #include <ink/render/procedural.hpp>
 #include <ink/scene/components.hpp>
-#include <ink/scene/hierarchy.hpp>
-#include <ink/test/gltf_writer.hpp>
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -197,64 +193,6 @@ TEST_F(AppTest, LoadedModelListsEveryEntityItCreated) {
         EXPECT_TRUE(m_app->world().valid(e));
     }
     EXPECT_EQ(m_app->world().size() - alive_before, info->entities.size());
-}
-
-// Issue 13: a glTF node scaled by (-1, 1, 1) over a mesh symmetric in x draws the same image as
-// the unmirrored node (the loader once reversed the winding and the key flipped the front face
-// too: the far inside faces were drawn, shaded dark where lit).
-TEST_F(AppTest, MirroredGltfNodeLooksLikeTheUnmirroredOne) {
-    const scene::MeshData sphere = render::make_sphere(1.0f, 32, 16);
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;
-    for (const scene::Vertex& v : sphere.vertices) {
-        positions.push_back(v.position);
-        normals.push_back(v.normal);
-    }
-    assets::fixtures::TempDir dir;
-    auto write = [&](const std::string& name, const nlohmann::json& node) {
-        assets::fixtures::GltfWriter w;
-        nlohmann::json primitive = {
-            {"attributes", {{"POSITION", w.positions(positions)}, {"NORMAL", w.normals(normals)}}},
-            {"indices", w.indices(sphere.indices)}};
-        nlohmann::json n = node;
-        n["mesh"] = w.mesh(primitive);
-        w.node(n);
-        w.scene({0});
-        return w.write_glb(dir.path(), name);
-    };
-    auto render = [&](const std::filesystem::path& path) {
-        auto info = app::load_model(*m_app, path);
-        EXPECT_TRUE(info) << (info ? "" : info.error().message);
-        EXPECT_TRUE(m_app->prepare()); // the mirrored node's key (clockwise front faces)
-        EXPECT_TRUE(m_app->run(2));
-        gpu::HostImage image = read(m_app->renderer().targets().color);
-        for (ecs::Entity e : info ? info->entities : std::vector<ecs::Entity>{}) {
-            if (m_app->world().valid(e)) {
-                scene::destroy_recursive(m_app->world(), e);
-            }
-        }
-        return image;
-    };
-    const gpu::HostImage plain = render(write("plain", {{"name", "plain"}}));
-    const gpu::HostImage mirrored =
-        render(write("mirrored", {{"name", "mirrored"}, {"scale", {-1, 1, 1}}}));
-    ASSERT_EQ(plain.bytes.size(), mirrored.bytes.size());
-    std::size_t lit = 0;
-    std::size_t differ = 0;
-    double sum = 0.0;
-    for (std::size_t i = 0; i < plain.bytes.size(); i += 4) {
-        int worst = 0;
-        for (int c = 0; c < 3; ++c) {
-            worst = std::max(worst, std::abs(int(plain.bytes[i + c]) - int(mirrored.bytes[i + c])));
-        }
-        sum += worst;
-        differ += worst > 8 ? 1 : 0;
-        lit += plain.bytes[i] < 250 ? 1 : 0; // the sphere, not the paper-white background
-    }
-    const std::size_t pixels = plain.bytes.size() / 4;
-    ASSERT_GT(lit, pixels / 10) << "the sphere covers the frame";
-    EXPECT_LT(differ, pixels / 200) << "pixels off by more than 8/255";
-    EXPECT_LT(sum / static_cast<double>(pixels), 0.5) << "mean difference per pixel";
 }
 
 } // namespace

@@ -11,7 +11,7 @@ ink_add_test(assets_tests
         scene_import_test.cpp
         security_test.cpp
         validation_test.cpp
-    LIBS ink::assets ink::test_gltf nlohmann_json::nlohmann_json PkgConfig::OIIO
+    LIBS ink::assets ink::test_gltf ink::test_corpus nlohmann_json::nlohmann_json PkgConfig::OIIO
     LABELS unit
     TIMEOUT 300)
 # White-box tests call the tinygltf bridge directly to prove its exception guard.

@@ -246,4 +246,58 @@ TEST_F(Geometry, CamerasLightsAndMatrices) {
     EXPECT_TRUE(warned(model, "draws nothing"));
 }
 
+// Issue 13: KHR_mesh_quantization, as gltfpack writes it: integer positions, normals and UVs,
+// normalized or not, 4-byte aligned elements, the node's transform doing the dequantization.
+TEST_F(Geometry, MeshQuantizationIsDequantizedByTheNode) {
+    auto bytes = [](const auto& values) {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
+        return std::vector<std::uint8_t>(p, p + values.size() * sizeof(values[0]));
+    };
+    GltfWriter w;
+    w.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    w.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    // SHORT positions (not normalized), BYTE normalized normals, USHORT normalized UVs.
+    const std::vector<std::int16_t> shorts = {0, 0, 0, 0, 1000, 0, 0, 0, 0, 2000, 0, 0};
+    const std::vector<std::int8_t> normals = {0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0};
+    const std::vector<std::uint16_t> uvs = {0, 0, 65535, 0, 0, 65535};
+    const int pos = w.accessor(w.view(bytes(shorts), 8), SHORT, 3, "VEC3");
+    w.doc["accessors"][pos]["min"] = {0, 0, 0};
+    w.doc["accessors"][pos]["max"] = {1000, 2000, 0};
+    const int nrm = w.accessor(w.view(bytes(normals), 4), BYTE, 3, "VEC3", 0, true);
+    const int uv = w.accessor(w.view(bytes(uvs)), USHORT, 3, "VEC2", 0, true);
+    // UNSIGNED_BYTE normalized positions, SHORT normalized normals, BYTE (integer) UVs.
+    const std::vector<std::uint8_t> ubytes = {0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0};
+    const std::vector<std::int16_t> snormals = {0, 32767, 0, 0, 0, 32767, 0, 0, 0, 32767, 0, 0};
+    const std::vector<std::int8_t> buvs = {0, 0, 3, 0, 0, -2};
+    const int pos2 = w.accessor(w.view(ubytes, 4), UBYTE, 3, "VEC3", 0, true);
+    w.doc["accessors"][pos2]["min"] = {0, 0, 0};
+    w.doc["accessors"][pos2]["max"] = {1, 1, 0};
+    const int nrm2 = w.accessor(w.view(bytes(snormals), 8), SHORT, 3, "VEC3", 0, true);
+    const int uv2 = w.accessor(w.view(bytes(buvs)), BYTE, 3, "VEC2");
+    const int shorts_mesh =
+        w.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}}});
+    const int bytes_mesh =
+        w.mesh({{"attributes", {{"POSITION", pos2}, {"NORMAL", nrm2}, {"TEXCOORD_0", uv2}}}});
+    w.node({{"mesh", shorts_mesh}, {"scale", {0.001, 0.001, 0.001}}});
+    w.node({{"mesh", bytes_mesh}, {"translation", {5, 0, 0}}, {"scale", {2, 2, 2}}});
+    w.scene({0, 1});
+    const Model model = load(w);
+    ASSERT_EQ(model.meshes.size(), 2u);
+    const scene::MeshData& a = model.meshes[0];
+    expect_near(a.vertices[1].position, {1000, 0, 0});
+    expect_near(a.vertices[2].position, {0, 2000, 0});
+    expect_near(a.vertices[0].normal, {0, 0, 1});
+    EXPECT_TRUE(a.has_uv);
+    EXPECT_FLOAT_EQ(a.vertices[1].uv.x, 1.0f);
+    EXPECT_FLOAT_EQ(a.vertices[2].uv.y, 1.0f);
+    const scene::MeshData& b = model.meshes[1];
+    expect_near(b.vertices[1].position, {1, 0, 0});
+    expect_near(b.vertices[2].normal, {0, 1, 0});
+    EXPECT_FLOAT_EQ(b.vertices[1].uv.x, 3.0f);
+    EXPECT_FLOAT_EQ(b.vertices[2].uv.y, -2.0f);
+    // The node scales do the dequantization: world bounds in metres.
+    expect_near(model.bounds_min, {0, 0, 0});
+    expect_near(model.bounds_max, {7, 2, 0});
+}
+
 } // namespace

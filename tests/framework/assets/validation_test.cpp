@@ -1,6 +1,7 @@
 // Inkwell's own validation, one generated file per rule (the validator corpus repeats these on
 // real files in corpus_test.cpp): every refusal is exit code 2 and names the JSON path.
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_corpus.hpp>
 #include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
@@ -247,6 +248,76 @@ TEST_F(Validation, NonFiniteTransformsAreRefused) {
     chain.doc["nodes"] = json::array({{{"children", {1}}, {"scale", {1e30, 1e30, 1e30}}},
                                       {{"mesh", 0}, {"scale", {1e30, 1e30, 1e30}}}});
     expect_refused(load(chain), "infinity");
+}
+
+// Issue 13: quantized attribute formats need KHR_mesh_quantization declared, and even then only
+// the formats it lists (no unsigned normals, no non-normalized normals).
+TEST_F(Validation, QuantizedFormatsFollowKhrMeshQuantization) {
+    auto quantized = [&](int component, bool normalized, const char* attribute) {
+        GltfWriter w = triangle();
+        const std::vector<std::uint8_t> zeros(3 * 8, 0);
+        const int a = w.accessor(w.view(zeros, 8), component, 3, "VEC3", 0, normalized);
+        w.doc["accessors"][a]["min"] = {0, 0, 0};
+        w.doc["accessors"][a]["max"] = {0, 0, 0};
+        w.doc["meshes"][0]["primitives"][0]["attributes"][attribute] = a;
+        return w;
+    };
+    GltfWriter undeclared = quantized(SHORT, false, "POSITION");
+    expect_refused(load(undeclared), "KHR_mesh_quantization");
+    GltfWriter declared = quantized(SHORT, false, "POSITION");
+    declared.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    declared.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    EXPECT_TRUE(load(declared)) << "SHORT positions are quantized, not invalid";
+    GltfWriter unsigned_normals = quantized(USHORT, true, "NORMAL");
+    unsigned_normals.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    expect_refused(load(unsigned_normals), "/meshes/0/primitives/0/attributes/NORMAL");
+    GltfWriter integer_normals = quantized(SHORT, false, "NORMAL");
+    integer_normals.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    expect_refused(load(integer_normals), "/meshes/0/primitives/0/attributes/NORMAL");
+}
+
+// Issue 13: a node matrix that is NaN or infinite once decomposed (finite numbers whose squares
+// overflow) is an error naming the node, also on a node that draws nothing.
+TEST_F(Validation, MatrixThatDecomposesToNanNamesTheNode) {
+    GltfWriter w = triangle();
+    w.doc["nodes"].push_back(
+        {{"name", "huge"},
+         {"matrix", {3e38, 3e38, 0, 0, 3e38, 3e38, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}});
+    w.doc["scenes"][0]["nodes"] = {0, 1};
+    expect_refused(load(w), "/nodes/1/matrix: node \"huge\"");
+}
+
+// Issue 13: a `scene` index that does not exist is an error, not "showing every root node".
+TEST_F(Validation, MissingDefaultSceneIsRefused) {
+    GltfWriter w = triangle();
+    w.doc["scene"] = 3;
+    expect_refused(load(w), "/scene: scene 3 does not exist");
+}
+
+// Issue 13: a GLB buffer after the first with no uri is a placeholder (glTF-Validator's
+// valid_placeholder.glb): refused only when a bufferView uses it.
+TEST_F(Validation, UnusedPlaceholderBufferIsAccepted) {
+    GltfWriter w = triangle();
+    json d = w.doc;
+    d["buffers"] = json::array({{{"byteLength", w.bin.size()}}, {{"byteLength", 1024}}});
+    write_file(dir / "placeholder.glb", make_glb(d.dump(), w.bin));
+    Result<Model> model = load_gltf(dir / "placeholder.glb");
+    ASSERT_TRUE(model) << model.error().message;
+    EXPECT_EQ(model->triangle_count, 1u);
+    d["bufferViews"].push_back({{"buffer", 1}, {"byteLength", 16}});
+    write_file(dir / "used.glb", make_glb(d.dump(), w.bin));
+    expect_refused(load_gltf(dir / "used.glb"), "/buffers/1: no uri");
+}
+
+// The corpus rules' list of supported extensions is the loader's: a file requiring each loads.
+TEST_F(Validation, EverySupportedExtensionMayBeRequired) {
+    for (std::string_view name : test::SUPPORTED_EXTENSIONS) {
+        GltfWriter w = triangle();
+        w.doc["extensionsUsed"] = {std::string(name)};
+        w.doc["extensionsRequired"] = {std::string(name)};
+        Result<Model> model = load(w);
+        EXPECT_TRUE(model) << name << ": " << (model ? "" : model.error().message);
+    }
 }
 
 } // namespace

@@ -70,16 +70,39 @@ inline nlohmann::json asset_json(const corpus_fs::path& path, bool& has_bin) {
     return nlohmann::json::parse(bytes, nullptr, false);
 }
 
-/// Zero-error validator files must load when nothing is required and every buffer has bytes
-/// (a data: URI, a file beside it, or the GLB chunk).
+/// The extensions Inkwell honours (docs/assets.md); a test in validation_test.cpp checks that the
+/// loader accepts a file requiring each of them.
+inline constexpr std::array<std::string_view, 6> SUPPORTED_EXTENSIONS = {
+    "KHR_lights_punctual",
+    "KHR_materials_unlit",
+    "KHR_texture_transform",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_pbrSpecularGlossiness",
+    "KHR_mesh_quantization"};
+
+/// Whether some bufferView of `doc` reads buffer `index`.
+inline bool buffer_in_use(const nlohmann::json& doc, std::size_t index) {
+    for (const nlohmann::json& view : doc.value("bufferViews", nlohmann::json::array())) {
+        if (view.is_object() && view.value("buffer", -1) == static_cast<long long>(index)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/// Zero-error validator files must load when they require only supported extensions and every
+/// buffer a bufferView reads has bytes (a data: URI, a file beside it, or the GLB chunk).
 inline bool must_load(const corpus_fs::path& asset) {
     bool has_bin = false;
     const nlohmann::json doc = asset_json(asset, has_bin);
     if (!doc.is_object()) {
         return false;
     }
-    if (doc.contains("extensionsRequired") && !doc["extensionsRequired"].empty()) {
-        return false;
+    for (const nlohmann::json& name : doc.value("extensionsRequired", nlohmann::json::array())) {
+        if (!name.is_string() || std::find(SUPPORTED_EXTENSIONS.begin(), SUPPORTED_EXTENSIONS.end(),
+                                           name.get<std::string>()) == SUPPORTED_EXTENSIONS.end()) {
+            return false;
+        }
     }
     const bool glb = asset.extension() == ".glb";
     const nlohmann::json buffers = doc.value("buffers", nlohmann::json::array());
@@ -89,7 +112,8 @@ inline bool must_load(const corpus_fs::path& asset) {
             return false;
         }
         if (!buffer.contains("uri")) {
-            if (!glb || i != 0 || !has_bin) {
+            const bool placeholder = glb && i != 0 && !buffer_in_use(doc, i);
+            if (!placeholder && (!glb || i != 0 || !has_bin)) {
                 return false;
             }
         } else if (!buffer["uri"].is_string()) {

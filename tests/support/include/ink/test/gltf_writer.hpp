@@ -39,7 +39,9 @@ void write_file(const fs::path& path, std::span<const std::uint8_t> bytes);
 void write_text(const fs::path& path, const std::string& text);
 
 /// glTF component types.
+inline constexpr int BYTE = 5120;
 inline constexpr int UBYTE = 5121;
+inline constexpr int SHORT = 5122;
 inline constexpr int USHORT = 5123;
 inline constexpr int UINT = 5125;
 inline constexpr int FLOAT = 5126;
