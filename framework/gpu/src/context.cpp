@@ -89,6 +89,14 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
                                                    void* user) {
     auto* self = static_cast<Context*>(user);
     const char* text = data != nullptr && data->pMessage != nullptr ? data->pMessage : "";
+    // The loader reports through the same messenger (e.g. "env var 'VK_INSTANCE_LAYERS' defined
+    // and adding layers"): notes about the setup, not validation messages.
+    const bool loader = data != nullptr && data->pMessageIdName != nullptr &&
+                        std::strcmp(data->pMessageIdName, "Loader Message") == 0;
+    if (loader) {
+        log::info("vk-loader", "{}", text);
+        return VK_FALSE;
+    }
     if ((severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0) {
         self->m_errors.fetch_add(1);
         g_errors.fetch_add(1);

@@ -2,12 +2,14 @@
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/readback.hpp>
 #include <ink/gpu/vulkan/device_impl.hpp>
+#include <ink/core/log.hpp>
 #include <ink/test/gpu_fixture.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -288,6 +290,34 @@ TEST(DeviceCache, PipelineCacheIsSavedAndReloaded) {
     }
     EXPECT_GT(std::filesystem::file_size(path), 16u);
     std::filesystem::remove_all(dir);
+}
+
+// Issue 13: with VK_INSTANCE_LAYERS naming the validation layer (how many people turn it on),
+// the loader's informational notes about the variable are not validation messages; a real one
+// still counts.
+TEST(DeviceValidation, LoaderNotesAreNotCountedButLayerMessagesAre) {
+    ::setenv("VK_INSTANCE_LAYERS", "VK_LAYER_KHRONOS_validation", 1);
+    DeviceOptions options;
+    options.validation = true;
+    options.pipeline_cache = "none";
+    auto dev = ink::gpu::Device::create(options);
+    ::unsetenv("VK_INSTANCE_LAYERS");
+    if (!dev) {
+        GTEST_SKIP() << dev.error().message;
+    }
+    EXPECT_EQ((*dev)->validation_messages(), 0u) << "the loader's notes were counted";
+    // A zero-sized buffer breaks VUID-VkBufferCreateInfo-size-00912. Its message is not
+    // printed: a validation line in a test's output fails the test (cmake/testing.cmake).
+    ink::log::set_level(ink::log::Level::Off);
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    const VkDevice vk = (*dev)->impl().device;
+    if (vkCreateBuffer(vk, &info, nullptr, &buffer) == VK_SUCCESS) {
+        vkDestroyBuffer(vk, buffer, nullptr);
+    }
+    ink::log::set_level(ink::log::Level::Info);
+    EXPECT_GE((*dev)->validation_messages(), 1u) << "a layer error was not counted";
 }
 
 } // namespace

@@ -100,6 +100,20 @@ TEST(RenderTool, BadArgumentsExitWithTwoAndOneLine) {
     EXPECT_NE(log.find("hatch: not built yet"), std::string::npos) << log;
 }
 
+// Issue 13: validation turned on through the loader's environment variable as well as --validate:
+// the loader's notes about the variable are not validation messages.
+TEST(RenderTool, ValidateWithVkInstanceLayersSet) {
+    const fs::path out = unique_temp("layers.png");
+    const ink::test::ToolResult r =
+        ink::test::run_tool(TOOL, "--mesh sphere --width 48 --height 48 --validate --out " +
+                                      out.string(),
+                            "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation");
+    EXPECT_EQ(r.code, 0) << r.all();
+    EXPECT_EQ(r.all().find("validation messages"), std::string::npos) << r.all();
+    EXPECT_TRUE(fs::exists(out));
+    fs::remove(out);
+}
+
 TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
     std::string log;
     EXPECT_EQ(run("--mesh cube --out /nonexistent-dir/x.png", &log), 2);
