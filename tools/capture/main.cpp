@@ -196,17 +196,18 @@ int main(int argc, char** argv) {
                    "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
         ->capture_default_str();
     app.add_option("--frames", opt.frames, "measured frames per style and round")
-        ->check(CLI::Range(1, 1000000))
+        ->check(ink::tools::number_in({1, 1000000, true}))
         ->capture_default_str();
     app.add_option("--warmup", opt.warmup, "unrecorded frames before each measured segment")
-        ->check(CLI::Range(0, 1000000))
+        ->check(ink::tools::number_in({0, 1000000, true}))
         ->capture_default_str();
     app.add_option("--rounds", opt.rounds, "rounds; each measures every style once, in turn")
-        ->check(CLI::Range(1, 10000))
+        ->check(ink::tools::number_in({1, 10000, true}))
         ->capture_default_str();
     ink::tools::add_size_options(app, opt.width, opt.height, "render");
     ink::tools::add_device_option(app, opt.device);
     app.add_option("--seed", opt.seed, "phase of the camera orbit (same seed, same frames)")
+        ->check(ink::tools::number_in({0, 4294967295.0, true}))
         ->capture_default_str();
     ink::tools::add_validate_flag(app, opt.validate);
     app.add_option("--out", opt.out, "report folder (created when missing)")->required();

@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
                                  "cel-bands (default: the scene's own, plain for --mesh)");
     auto* shades = cli.add_option("--shades", opt.shades,
                                   "n_s, shades per channel for the cel styles (default 4)")
-                       ->check(CLI::Range(1, 16));
+                       ->check(ink::tools::number_in({1, 16, true}));
     cli.add_option("--outline", opt.outline, "outline method: none (hull, edges, both: not built)")
         ->check(CLI::IsMember({"none", "hull", "edges", "both"}))
         ->capture_default_str();
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
     ink::tools::add_device_option(cli, opt.device);
     cli.add_option("--falloff-k", opt.falloff_k,
                    "k of the default lights' diffuse fall-off DFO = min(k/r^2, 1)")
-        ->check(CLI::PositiveNumber)
+        ->check(ink::tools::number_in({0.0, 1e12, false, true}))
         ->capture_default_str();
     if (auto code = ink::tools::parse_cli(cli, argc, argv)) {
         return *code;

@@ -14,5 +14,5 @@ target_link_libraries(ink_tam
 ink_target_warnings(ink_tam)
 
 add_executable(inkwell-tam src/main.cpp)
-target_link_libraries(inkwell-tam PRIVATE ink::tam)
+target_link_libraries(inkwell-tam PRIVATE ink::tam ink::tools_common)
 ink_target_warnings(inkwell-tam)

@@ -1,8 +1,8 @@
 // GPU tests of the Vulkan core on lavapipe with validation on (see ink/test/gpu_fixture.hpp).
+#include <ink/core/log.hpp>
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/readback.hpp>
 #include <ink/gpu/vulkan/device_impl.hpp>
-#include <ink/core/log.hpp>
 #include <ink/test/gpu_fixture.hpp>
 
 #include <gtest/gtest.h>

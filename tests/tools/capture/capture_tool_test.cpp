@@ -416,6 +416,22 @@ TEST_F(CaptureToolErrors, BadArguments) {
     EXPECT_NE(err.find("twice"), std::string::npos) << err;
 }
 
+// Issue 13: numeric flags refuse NaN and infinities (--seed once said "Could not convert") and
+// print ranges people can read.
+TEST_F(CaptureToolErrors, NumericFlagsRefuseNanAndInfinityWithReadableRanges) {
+    const fs::path dir = scratch("numeric");
+    for (const char* flag : {"--frames nan", "--frames inf", "--warmup -inf", "--rounds 1e400",
+                             "--seed nan", "--seed -5", "--width nan", "--height inf"}) {
+        std::string err;
+        EXPECT_EQ(
+            run_tool(std::string(flag) + " --styles plain --out " + dir.string(), nullptr, &err), 2)
+            << flag;
+        EXPECT_EQ(line_count(err), 1u) << err;
+        EXPECT_LT(err.size(), 160u) << "a range people can read: " << err;
+        EXPECT_NE(err.find("must be a"), std::string::npos) << flag << ": " << err;
+    }
+}
+
 TEST(CaptureToolHelp, DocumentsEveryFlag) {
     std::string out;
     ASSERT_EQ(run_tool("--help", &out), 0);

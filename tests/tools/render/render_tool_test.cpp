@@ -104,14 +104,29 @@ TEST(RenderTool, BadArgumentsExitWithTwoAndOneLine) {
 // the loader's notes about the variable are not validation messages.
 TEST(RenderTool, ValidateWithVkInstanceLayersSet) {
     const fs::path out = unique_temp("layers.png");
-    const ink::test::ToolResult r =
-        ink::test::run_tool(TOOL, "--mesh sphere --width 48 --height 48 --validate --out " +
-                                      out.string(),
-                            "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation");
+    const ink::test::ToolResult r = ink::test::run_tool(
+        TOOL, "--mesh sphere --width 48 --height 48 --validate --out " + out.string(),
+        "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation");
     EXPECT_EQ(r.code, 0) << r.all();
     EXPECT_EQ(r.all().find("validation messages"), std::string::npos) << r.all();
     EXPECT_TRUE(fs::exists(out));
     fs::remove(out);
+}
+
+// Issue 13: numeric flags refuse NaN and infinities (--falloff-k nan was accepted, -1 printed a
+// 300-digit range) and print ranges people can read.
+TEST(RenderTool, NumericFlagsRefuseNanAndInfinityWithReadableRanges) {
+    const fs::path out = unique_temp("numeric.png");
+    for (const char* flag :
+         {"--falloff-k nan", "--falloff-k inf", "--falloff-k -1", "--falloff-k -inf", "--width nan",
+          "--height inf", "--shades nan", "--shades 1e400", "--shades 2.5"}) {
+        std::string log;
+        EXPECT_EQ(run(std::string(flag) + " --mesh cube --out " + out.string(), &log), 2) << flag;
+        EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+        EXPECT_LT(log.size(), 160u) << "a range people can read: " << log;
+        EXPECT_NE(log.find("must be a"), std::string::npos) << flag << ": " << log;
+    }
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {

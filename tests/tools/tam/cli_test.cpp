@@ -53,6 +53,20 @@ TEST(InkwellTamCli, BadArgumentsPrintOneLineAndExitTwo) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// Issue 13: numeric flags refuse NaN and infinities with readable ranges, and --levels 99 (a
+// shift past the int's width, which passed validation and aborted in the canvas) is refused.
+TEST(InkwellTamCli, NumericFlagsRefuseNanInfinityAndHugeLevels) {
+    const fs::path out = fs::path(INK_BINARY_DIR) / "test-tam-cli" / "numeric";
+    for (const char* flag : {"--levels 99", "--levels 33", "--tones nan", "--size inf",
+                             "--candidates -inf", "--tones 2.5"}) {
+        const ToolRun r = run(std::string(flag) + " --out " + out.string());
+        EXPECT_EQ(r.code, 2) << flag << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << flag << ": " << r.err;
+        EXPECT_NE(r.err.find("must be a"), std::string::npos) << flag << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(InkwellTamCli, WritesTheFolderAndOneSummaryLine) {
     const fs::path out = fs::path(INK_BINARY_DIR) / "test-tam-cli" / "small";
     fs::remove_all(out);

@@ -433,7 +433,9 @@ Result<void> validate(const TamParams& p) {
     if (p.size < 8 || p.size > 1024 || (p.size & (p.size - 1)) != 0) {
         return bad("size must be a power of two in 8..1024, got " + std::to_string(p.size));
     }
-    if (p.levels < 1 || (p.size >> (p.levels - 1)) < 8) {
+    // levels - 1 < 31 first: a shift by the int's width or more is undefined (x86 takes it
+    // modulo 32, so 99 levels of 256 px once passed and aborted in the canvas).
+    if (p.levels < 1 || p.levels > 31 || (p.size >> (p.levels - 1)) < 8) {
         return bad("levels must be >= 1 with a coarsest level of at least 8 px (size " +
                    std::to_string(p.size) + " allows " +
                    std::to_string(std::countr_zero(static_cast<unsigned>(p.size)) - 2) + "), got " +

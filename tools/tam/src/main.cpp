@@ -1,6 +1,7 @@
 // inkwell-tam: generates a Tonal Art Map folder (tone{T}_{SIZE}.png + tam.json).
 // Exit codes: 0 done, 2 bad argument or input, 1 internal failure.
 #include <ink/tam/tam.hpp>
+#include <ink/tools/cli.hpp>
 
 #include <charconv>
 #include <chrono>
@@ -27,7 +28,8 @@ Options:
   --out DIR            output folder, created if missing (required)
   --style NAME         hatch | crosshatch | stipple | splotch (default hatch)
   --tones N            number of tones, 1..32 (default 6); targets 0.8*(t+1)/N
-  --levels N           resolution levels (default 4); level l is SIZE >> (N-1-l) px
+  --levels N           resolution levels, 1..8 with the coarsest at least 8 px (default 4);
+                       level l is SIZE >> (N-1-l) px
   --size PX            side of the finest level, power of two 8..1024 (default 256)
   --candidates K       candidate strokes scored per selection (default 1000)
   --seed S             random seed, unsigned 64-bit (default 1); same seed, same bytes
@@ -50,7 +52,7 @@ struct ArgError {
 };
 
 template <class T>
-std::optional<T> parse_number(std::string_view text) {
+std::optional<T> parse_integer(std::string_view text) {
     T value{};
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) {
@@ -85,16 +87,17 @@ std::optional<ArgError> parse(int argc, char** argv, Args& args) {
             }
             return std::string_view(argv[++i]);
         };
-        auto int_flag = [&](int& target) -> std::optional<ArgError> {
+        // Each flag's own range here; tam::validate checks how they combine (levels vs size).
+        auto int_flag = [&](int& target, double lo, double hi) -> std::optional<ArgError> {
             const auto v = need();
             if (!v) {
                 return ArgError{std::string(arg) + " needs a value"};
             }
-            const auto n = parse_number<int>(*v);
+            const auto n = ink::tools::parse_number(*v, {lo, hi, true});
             if (!n) {
-                return ArgError{std::string(arg) + ": not an integer: '" + std::string(*v) + "'"};
+                return ArgError{std::string(arg) + ": " + n.error().message};
             }
-            target = *n;
+            target = static_cast<int>(*n);
             return std::nullopt;
         };
         if (arg == "--out") {
@@ -120,24 +123,24 @@ std::optional<ArgError> parse(int argc, char** argv, Args& args) {
             }
             args.params.order = *o;
         } else if (arg == "--tones") {
-            if (auto e = int_flag(args.params.tones)) {
+            if (auto e = int_flag(args.params.tones, 1, 32)) {
                 return e;
             }
         } else if (arg == "--levels") {
-            if (auto e = int_flag(args.params.levels)) {
+            if (auto e = int_flag(args.params.levels, 1, 8)) {
                 return e;
             }
         } else if (arg == "--size") {
-            if (auto e = int_flag(args.params.size)) {
+            if (auto e = int_flag(args.params.size, 8, 1024)) {
                 return e;
             }
         } else if (arg == "--candidates") {
-            if (auto e = int_flag(args.params.candidates)) {
+            if (auto e = int_flag(args.params.candidates, 1, 100000)) {
                 return e;
             }
         } else if (arg == "--seed") {
             const auto v = need();
-            const auto n = v ? parse_number<std::uint64_t>(*v) : std::nullopt;
+            const auto n = v ? parse_integer<std::uint64_t>(*v) : std::nullopt;
             if (!n) {
                 return ArgError{"--seed needs an unsigned 64-bit integer, got '" +
                                 std::string(v.value_or("")) + "'"};
