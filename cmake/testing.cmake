@@ -1,6 +1,14 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
+# Output that fails any test whatever its exit code (issue 13; docs/testing.md): a sanitizer
+# report, a failed INK_CHECK / INK_ASSERT (framework/core/src/check.cpp) or C assert(), and a
+# Vulkan validation message (framework/gpu/src/context.cpp logs them as "E [vk] " / "W [vk] ").
+# One regex with alternatives and no backslashes: gtest_discover_tests' PROPERTIES would split a
+# list and re-escape backslashes. tests/support/log_probe.cpp proves each alternative matches.
+set(INK_TEST_FAIL_REGEX
+    "ERROR: AddressSanitizer|ERROR: LeakSanitizer|ERROR: UndefinedBehaviorSanitizer|SUMMARY: [A-Za-z]+Sanitizer|: runtime error: |: check failed: |Assertion `.*' failed|[EW] [[]vk[]] ")
+
 # ink_add_test(<name> SOURCES ... LIBS ... [LABEL unit|loader|gpu|window|tool] [TIMEOUT s])
 # One GoogleTest executable; each TEST becomes a ctest entry carrying the label:
 #   unit   CPU only, fast          loader  reads the glTF corpora
@@ -29,7 +37,8 @@ function(ink_add_test name)
     gtest_discover_tests(${name}
         DISCOVERY_TIMEOUT 120
         PROPERTIES LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT}
-                   ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}")
+                   ENVIRONMENT "INK_SHADER_DIR=${INK_SHADER_DIR}"
+                   FAIL_REGULAR_EXPRESSION "${INK_TEST_FAIL_REGEX}")
 endfunction()
 
 # ink_add_bench(<name> SOURCES ... LIBS ...): a Google Benchmark executable in build/bin,

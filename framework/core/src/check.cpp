@@ -5,8 +5,13 @@
 
 namespace ink::detail {
 
+std::string check_failure_line(const char* file, int line, const char* expr, const char* message) {
+    return std::string(file) + ":" + std::to_string(line) + ": check failed: " + message + " (" +
+           expr + ")";
+}
+
 void check_failed(const char* file, int line, const char* expr, const char* message) {
-    std::fprintf(stderr, "%s:%d: check failed: %s (%s)\n", file, line, message, expr);
+    std::fprintf(stderr, "%s\n", check_failure_line(file, line, expr, message).c_str());
     std::fflush(stderr);
     std::abort();
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdlib>
 #include <cstring>
 
 namespace ink::gpu {
@@ -174,6 +175,11 @@ Result<std::unique_ptr<Device>> Device::create(std::unique_ptr<Context> context,
     INK_TRY(d.create_frames());
     INK_TRY(d.create_defaults(*dev));
     d.pipeline_cache_path = options.pipeline_cache;
+    d.inject_lost_at = options.inject_device_lost_at;
+    if (const char* env = std::getenv("INK_INJECT_DEVICE_LOST");
+        env != nullptr && d.inject_lost_at == 0) {
+        d.inject_lost_at = std::strtoull(env, nullptr, 10);
+    }
     d.load_pipeline_cache();
     return dev;
 }

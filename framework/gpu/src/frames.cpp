@@ -5,7 +5,39 @@
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/vulkan/device_impl.hpp>
 
+#include <chrono>
+#include <string>
+
 namespace ink::gpu {
+
+Error DeviceImpl::failed(VkResult result, std::string_view what) {
+    if (result == VK_ERROR_DEVICE_LOST) {
+        lost = true;
+    }
+    return vk_error(result, what);
+}
+
+Result<void> DeviceImpl::wait_fence(VkFence fence, std::string_view what) {
+    constexpr std::uint64_t SLICE_NS = 100'000'000;
+    const auto start = std::chrono::steady_clock::now();
+    for (;;) {
+        const VkResult r = vkWaitForFences(device, 1, &fence, VK_TRUE, SLICE_NS);
+        if (r == VK_SUCCESS) {
+            return {};
+        }
+        if (r != VK_TIMEOUT) {
+            return failed(r, what);
+        }
+        const double waited =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (waited > GPU_HANG_SECONDS) {
+            lost = true;
+            return error(ErrorKind::DeviceLost,
+                         "the GPU device was lost: " + std::string(what) + " did not finish in " +
+                             std::to_string(static_cast<int>(GPU_HANG_SECONDS)) + " s (hung)");
+        }
+    }
+}
 
 Result<void> DeviceImpl::create_frames() {
     for (std::uint32_t i = 0; i < FRAMES_IN_FLIGHT; ++i) {
@@ -85,15 +117,20 @@ void DeviceImpl::transition(VkCommandBuffer cmd, ImageSlot& img, const ImageStat
 Result<CommandList*> Device::begin_frame() {
     DeviceImpl& d = *m_impl;
     INK_CHECK(!d.recording, "begin_frame while a frame is being recorded");
+    if (d.lost) {
+        return error(ErrorKind::DeviceLost, "the GPU device was lost; no frame can begin");
+    }
     if (d.upload_cmd != VK_NULL_HANDLE) {
         log::debug("gpu", "uploads pending at begin_frame; flushing (load-time work in a frame)");
         INK_TRY(flush_uploads());
     }
-    const std::uint64_t serial = d.serials.begin();
+    const std::uint64_t serial = d.serials.current() + 1;
     d.current_slot = static_cast<std::uint32_t>(serial % FRAMES_IN_FLIGHT);
     FrameSlot& f = d.frame();
-    VkFence fence = f.fence.get();
-    INK_VK_TRY(vkWaitForFences(d.device, 1, &fence, VK_TRUE, UINT64_MAX));
+    if (auto waited = d.wait_fence(f.fence.get(), "frame " + std::to_string(f.serial)); !waited) {
+        return waited.error();
+    }
+    d.serials.begin();
     if (f.submitted) {
         d.serials.completed(f.serial);
         if (f.timestamps > 0 && f.queries) {
@@ -140,6 +177,18 @@ Result<void> Device::submit_frame() {
     d.recording = false;
     f.timestamps = d.command_list->m_timestamps;
     INK_VK_TRY(vkEndCommandBuffer(f.cmd));
+    if (d.lost || d.serials.current() == d.inject_lost_at) {
+        d.submit_waits.clear();
+        d.submit_signals.clear();
+        const bool injected = !d.lost;
+        d.lost = true;
+        return error(ErrorKind::DeviceLost,
+                     injected ? "the GPU device was lost: vkQueueSubmit2 of frame " +
+                                    std::to_string(d.serials.current()) +
+                                    " returned VK_ERROR_DEVICE_LOST (injected by "
+                                    "INK_INJECT_DEVICE_LOST)"
+                              : "the GPU device was lost; no frame can be submitted");
+    }
     VkCommandBufferSubmitInfo cmd{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmd.commandBuffer = f.cmd;
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
@@ -155,7 +204,7 @@ Result<void> Device::submit_frame() {
     d.submit_waits.clear();
     d.submit_signals.clear();
     if (r != VK_SUCCESS) {
-        return vk_error(r, "vkQueueSubmit2");
+        return d.failed(r, "vkQueueSubmit2 of frame " + std::to_string(d.serials.current()));
     }
     f.serial = d.serials.current();
     f.submitted = true;
@@ -195,9 +244,20 @@ CommandList* Device::current_commands() {
     return m_impl->recording ? m_impl->command_list.get() : nullptr;
 }
 
+bool Device::lost() const {
+    return m_impl->lost;
+}
+
 void Device::wait_idle() {
     DeviceImpl& d = *m_impl;
-    INK_VK_CHECK(vkDeviceWaitIdle(d.device));
+    // Also when lost: an injected loss leaves the real device running earlier frames; a real
+    // one makes this return VK_ERROR_DEVICE_LOST at once.
+    if (const VkResult r = vkDeviceWaitIdle(d.device); r == VK_ERROR_DEVICE_LOST) {
+        d.lost = true;
+        return;
+    } else if (r != VK_SUCCESS) {
+        vk_fatal(r, "vkDeviceWaitIdle", __FILE__, __LINE__);
+    }
     for (FrameSlot& f : d.frames) {
         if (f.submitted) {
             d.serials.completed(f.serial);

@@ -186,7 +186,7 @@ Result<std::optional<PresentTarget>> SwapchainPresenter::acquire() {
     if (r == VK_SUBOPTIMAL_KHR) {
         m_dirty = true; // the image is still usable; recreate after presenting it
     } else if (r != VK_SUCCESS) {
-        return vk_error(r, "vkAcquireNextImageKHR");
+        return d.failed(r, "vkAcquireNextImageKHR");
     }
     m_state->image_index = index;
     m_state->holding_image = true;
@@ -229,7 +229,7 @@ Result<void> SwapchainPresenter::present() {
         return {};
     }
     if (r != VK_SUCCESS) {
-        return vk_error(r, "vkQueuePresentKHR");
+        return d.failed(r, "vkQueuePresentKHR");
     }
     return {};
 }

@@ -195,8 +195,10 @@ Result<void> Device::flush_uploads() {
     submit.pCommandBufferInfos = &cmd_info;
     VkFence fence = d.upload_fence.get();
     INK_VK_TRY(vkResetFences(d.device, 1, &fence));
-    INK_VK_TRY(vkQueueSubmit2(d.context->queue(), 1, &submit, fence));
-    INK_VK_TRY(vkWaitForFences(d.device, 1, &fence, VK_TRUE, UINT64_MAX));
+    if (VkResult r = vkQueueSubmit2(d.context->queue(), 1, &submit, fence); r != VK_SUCCESS) {
+        return d.failed(r, "vkQueueSubmit2 (uploads)");
+    }
+    INK_TRY(d.wait_fence(fence, "the uploads"));
     vkFreeCommandBuffers(d.device, d.upload_pool.get(), 1, &d.upload_cmd);
     d.upload_cmd = VK_NULL_HANDLE;
     for (BufferSlot& b : d.upload_staging) {

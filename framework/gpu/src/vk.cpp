@@ -42,11 +42,13 @@ const char* vk_result_name(VkResult result) {
 }
 
 Error vk_error(VkResult result, std::string_view what) {
-    std::string message = std::string(what) + " failed: " + vk_result_name(result);
     if (result == VK_ERROR_DEVICE_LOST) {
-        message += " (the GPU device was lost: driver crash, reset or hang)";
+        return Error{ErrorKind::DeviceLost, "the GPU device was lost (driver crash, reset or "
+                                            "hang): " +
+                                                std::string(what) + " returned " +
+                                                vk_result_name(result)};
     }
-    return Error{ErrorKind::Gpu, std::move(message)};
+    return Error{ErrorKind::Gpu, std::string(what) + " failed: " + vk_result_name(result)};
 }
 
 void vk_fatal(VkResult result, const char* what, const char* file, int line) {

@@ -10,3 +10,10 @@ ink_add_test(app_soak_tests
     LIBS ink::app ink::gpu
     LABELS soak
     TIMEOUT 900)
+
+# The windowed App under resizes, minimise/restore and a close mid-frame (Xvfb; label window).
+ink_add_test(app_window_tests
+    SOURCES swapchain_test.cpp
+    LIBS ink::app ink::gpu ink::platform ink::test_support
+    LABELS window
+    TIMEOUT 600)

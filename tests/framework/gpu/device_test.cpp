@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -318,6 +319,44 @@ TEST(DeviceValidation, LoaderNotesAreNotCountedButLayerMessagesAre) {
     }
     ink::log::set_level(ink::log::Level::Info);
     EXPECT_GE((*dev)->validation_messages(), 1u) << "a layer error was not counted";
+}
+
+// Issue 13: an injected VK_ERROR_DEVICE_LOST at frame K fails that frame's submit with
+// ErrorKind::DeviceLost (exit code 3), every later frame fails at once, and nothing waits: the
+// device is torn down within 2 s of the loss.
+TEST(DeviceLoss, InjectedLossFailsThatFrameAndEveryLaterOne) {
+    const auto before = ink::gpu::Context::process_validation_counts().total();
+    DeviceOptions options;
+    options.validation = true;
+    options.pipeline_cache = "none";
+    options.inject_device_lost_at = 3;
+    auto dev = ink::gpu::Device::create(options);
+    if (!dev) {
+        GTEST_SKIP() << dev.error().message;
+    }
+    ink::gpu::Device& d = **dev;
+    for (int frame = 1; frame <= 2; ++frame) {
+        ASSERT_TRUE(d.begin_frame());
+        ASSERT_TRUE(d.submit_frame()) << "frame " << frame;
+    }
+    ASSERT_TRUE(d.begin_frame());
+    const auto lost_at = std::chrono::steady_clock::now();
+    auto submitted = d.submit_frame();
+    ASSERT_FALSE(submitted);
+    EXPECT_EQ(submitted.error().kind, ink::ErrorKind::DeviceLost);
+    EXPECT_EQ(submitted.error().exit_code(), 3);
+    EXPECT_NE(submitted.error().message.find("device was lost"), std::string::npos);
+    EXPECT_NE(submitted.error().message.find("frame 3"), std::string::npos);
+    EXPECT_TRUE(d.lost());
+    auto next = d.begin_frame();
+    ASSERT_FALSE(next);
+    EXPECT_EQ(next.error().kind, ink::ErrorKind::DeviceLost);
+    d.wait_idle();
+    dev->reset();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - lost_at).count();
+    EXPECT_LT(seconds, 2.0);
+    EXPECT_EQ(ink::gpu::Context::process_validation_counts().total(), before);
 }
 
 } // namespace

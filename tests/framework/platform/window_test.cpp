@@ -2,47 +2,17 @@
 // frames, is resized to 640x360, minimised and restored, renders 60 more, with validation on.
 #include <ink/gpu/vulkan/context.hpp>
 #include <ink/render/camera.hpp>
+#include <ink/test/window_manager.hpp>
 #include <ink/test/window_scene.hpp>
 
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <csignal>
-#include <cstdlib>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 namespace {
 
 using namespace ink;
-
-// Starts a window manager on the display when one is installed: without one, X servers ignore
-// iconify requests and the minimise step would test nothing.
-class WindowManager {
-  public:
-    WindowManager() {
-        if (std::system("command -v openbox >/dev/null 2>&1") != 0) {
-            return;
-        }
-        m_pid = fork();
-        if (m_pid == 0) {
-            execlp("openbox", "openbox", "--sm-disable", static_cast<char*>(nullptr));
-            _exit(127);
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    }
-    ~WindowManager() {
-        if (m_pid > 0) {
-            kill(m_pid, SIGTERM);
-            waitpid(m_pid, nullptr, 0);
-        }
-    }
-    [[nodiscard]] bool running() const { return m_pid > 0; }
-
-  private:
-    pid_t m_pid = -1;
-};
 
 struct Frames {
     int drawn = 0;
@@ -53,7 +23,7 @@ TEST(Window, RendersResizesMinimisesAndRestoresWithoutValidationMessages) {
     if (!platform::display_available()) {
         GTEST_SKIP() << "no display (scripts/test runs window tests under Xvfb)";
     }
-    WindowManager wm;
+    test::WindowManager wm;
     const auto before = gpu::Context::process_validation_counts().total();
     {
         render::ObjectData object;

@@ -32,10 +32,11 @@ inline fs::path fresh_dir(const std::string& name) {
     return dir;
 }
 
-/// Runs the tool with `args`; stdout and stderr go to separate strings. Returns the exit code.
-inline int run_tool(const std::string& args, std::string* out = nullptr,
-                    std::string* err = nullptr) {
-    const test::ToolResult r = test::run_tool(TOOL, args);
+/// Runs the tool with `args` (and `env` in front); stdout and stderr go to separate strings.
+/// Returns the exit code.
+inline int run_tool(const std::string& args, std::string* out = nullptr, std::string* err = nullptr,
+                    const std::string& env = "") {
+    const test::ToolResult r = test::run_tool(TOOL, args, env);
     if (out != nullptr) {
         *out = r.out;
     }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -430,6 +431,30 @@ TEST_F(CaptureToolErrors, NumericFlagsRefuseNanAndInfinityWithReadableRanges) {
         EXPECT_LT(err.size(), 160u) << "a range people can read: " << err;
         EXPECT_NE(err.find("must be a"), std::string::npos) << flag << ": " << err;
     }
+}
+
+// Issue 13: a device lost at frame K ends a long capture within 2 s of the loss (against a run
+// of the same setup that stops by itself), with one line, exit code 3 and no report.
+TEST_F(CaptureToolErrors, DeviceLostEndsTheRunPromptly) {
+    const fs::path dir = scratch("lost");
+    const std::string common = "--styles plain --warmup 0 --rounds 1 --width 64 --height 36 ";
+    std::string err;
+    const auto timed = [&](const std::string& args, const std::string& env) {
+        const auto start = std::chrono::steady_clock::now();
+        const int code = run_tool(args, nullptr, &err, env);
+        return std::make_pair(
+            code, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
+    const auto [base_code, base_seconds] =
+        timed(common + "--frames 5 --out " + (dir / "base").string(), "");
+    ASSERT_EQ(base_code, 0) << err;
+    const auto [code, seconds] = timed(common + "--frames 1000000 --out " + (dir / "lost").string(),
+                                       "INK_INJECT_DEVICE_LOST=5");
+    EXPECT_EQ(code, 3) << err;
+    EXPECT_EQ(line_count(err), 1u) << err;
+    EXPECT_NE(err.find("inkwell-capture: the GPU device was lost"), std::string::npos) << err;
+    EXPECT_LT(seconds, base_seconds + 2.0) << "the run did not end promptly after the loss";
+    EXPECT_FALSE(fs::exists(dir / "lost" / "report.json"));
 }
 
 TEST(CaptureToolHelp, DocumentsEveryFlag) {

@@ -129,6 +129,24 @@ TEST(RenderTool, NumericFlagsRefuseNanAndInfinityWithReadableRanges) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// Issue 13: a lost GPU device ends the tool with one clear line and exit code 3, promptly.
+TEST(RenderTool, DeviceLostExitsWithThreeAndOneLine) {
+    const fs::path out = unique_temp("lost.png");
+    const ink::test::ToolResult r =
+        ink::test::run_tool(TOOL, "--mesh sphere --width 48 --height 48 --out " + out.string(),
+                            "INK_INJECT_DEVICE_LOST=1");
+    EXPECT_EQ(r.code, 3) << r.all();
+    // One message (the info line naming the device may come before it).
+    const auto first = r.err.find("device was lost");
+    ASSERT_NE(first, std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("device was lost", first + 1), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\ninkwell-render: the GPU device was lost"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.back(), '\n');
+    EXPECT_EQ(r.err.find('\n', r.err.find("inkwell-render: the GPU")), r.err.size() - 1)
+        << "the message is the last line";
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(RenderTool, UnwritableOutputExitsWithTwoAndWritesNothing) {
     std::string log;
     EXPECT_EQ(run("--mesh cube --out /nonexistent-dir/x.png", &log), 2);

@@ -17,15 +17,23 @@ enum class ErrorKind {
     Io,           ///< reading or writing failed
     Gpu,          ///< a Vulkan call failed
     Internal,     ///< a bug or an unexpected state
+    DeviceLost,   ///< the GPU device was lost (driver crash, reset, hang): nothing more can draw
 };
+
+/// Exit code of a program whose GPU device was lost (docs/errors.md).
+inline constexpr int EXIT_DEVICE_LOST = 3;
 
 /// An expected failure: what went wrong, where (file, JSON path, line) in the message.
 struct Error {
     ErrorKind kind = ErrorKind::Internal;
     std::string message;
 
-    /// Exit code for command-line tools: 2 for bad input, 1 for internal failures.
+    /// Exit code for command-line tools: 2 for bad input, 1 for internal failures, 3
+    /// (EXIT_DEVICE_LOST) when the GPU device was lost.
     [[nodiscard]] int exit_code() const {
+        if (kind == ErrorKind::DeviceLost) {
+            return EXIT_DEVICE_LOST;
+        }
         return kind == ErrorKind::Internal || kind == ErrorKind::Gpu ? 1 : 2;
     }
 };

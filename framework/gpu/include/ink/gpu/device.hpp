@@ -27,7 +27,14 @@ struct DeviceOptions {
     /// On-disk VkPipelineCache; empty: $XDG_CACHE_HOME/inkwell (or ~/.cache/inkwell). "none"
     /// disables it.
     std::filesystem::path pipeline_cache;
+    /// Test aid: the submit of frame `inject_device_lost_at` (a frame serial, 1 = the first)
+    /// fails with VK_ERROR_DEVICE_LOST and the device stays lost; 0 never. The environment
+    /// variable INK_INJECT_DEVICE_LOST=K sets it when this is 0 (docs/errors.md).
+    std::uint64_t inject_device_lost_at = 0;
 };
+
+/// How long a frame's fence may take before the device counts as lost (a hung GPU).
+inline constexpr double GPU_HANG_SECONDS = 30.0;
 
 /// Facts about the chosen device, for logs and reports.
 struct DeviceInfo {
@@ -80,6 +87,8 @@ class Device {
     /// Validation warnings + errors seen so far (0 when validation is off).
     [[nodiscard]] std::uint32_t validation_messages() const;
     [[nodiscard]] bool validation_enabled() const;
+    /// Whether the device was lost: every later frame fails with ErrorKind::DeviceLost.
+    [[nodiscard]] bool lost() const;
     /// Counts of live GPU objects (cheap; no Vulkan calls).
     [[nodiscard]] LiveObjects live_objects() const;
 
@@ -135,7 +144,8 @@ class Device {
     [[nodiscard]] std::uint32_t frame_slot() const;
     /// Timestamps of the newest frame that completed since the last call, if any.
     std::optional<CompletedTimestamps> take_completed_timestamps();
-    /// Blocks until the GPU is idle (setup, resize, readback for screenshots, teardown).
+    /// Blocks until the GPU is idle (setup, resize, readback for screenshots, teardown). On a
+    /// lost device it returns at once (lost() says so).
     void wait_idle();
     /// Whether the frame with this serial is known to have completed on the GPU.
     [[nodiscard]] bool frame_completed(std::uint64_t serial) const;

@@ -179,7 +179,16 @@ struct DeviceImpl {
     std::vector<VkSemaphoreSubmitInfo> submit_waits;
     std::vector<VkSemaphoreSubmitInfo> submit_signals;
 
+    // Device loss: once lost, no frame begins or submits again (docs/errors.md).
+    bool lost = false;
+    std::uint64_t inject_lost_at = 0; ///< frame serial whose submit fails (0: never)
+
     FrameSlot& frame() { return frames[current_slot]; }
+    /// The error for a failed call; VK_ERROR_DEVICE_LOST also marks the device lost.
+    Error failed(VkResult result, std::string_view what);
+    /// Waits for a fence in slices, so a hung GPU becomes a device loss after GPU_HANG_SECONDS
+    /// instead of a wait forever.
+    Result<void> wait_fence(VkFence fence, std::string_view what);
     BufferSlot& buffer(BufferId id);
     ImageSlot& image(ImageId id);
 

@@ -14,7 +14,8 @@ namespace ink::gpu {
 /// The enumerator name of a VkResult ("VK_ERROR_DEVICE_LOST").
 const char* vk_result_name(VkResult result);
 
-/// An ErrorKind::Gpu error naming the call and its result; device loss says so plainly.
+/// An ErrorKind::Gpu error naming the call and its result; VK_ERROR_DEVICE_LOST is an
+/// ErrorKind::DeviceLost error that says so plainly.
 Error vk_error(VkResult result, std::string_view what);
 
 /// Aborts with file:line when a Vulkan call that cannot fail in a correct program fails.
