@@ -4,8 +4,10 @@
 function(ink_target_warnings target)
     target_compile_options(${target} PRIVATE
         -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
-        -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Wno-restrict
-        -Werror)
+        -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Werror)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${target} PRIVATE -Wno-restrict)
+    endif()
     # GCC's flow analysis sees through ASan's instrumentation badly and reports
     # -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function); its manual warns of this.
     if(INK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -4,6 +4,7 @@
 // docs/fuzzing.md.
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/assets/scene_import.hpp>
+#include <ink/core/log.hpp>
 #include <ink/ecs/world.hpp>
 #include <ink/scene/hierarchy.hpp>
 #include <ink/scene/transform_system.hpp>
@@ -33,6 +34,12 @@ const fs::path& input_path() {
 }
 
 } // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+    // The loader logs every warning; a log line per input would cost more than the input.
+    ink::log::set_level(ink::log::Level::Off);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const fs::path& path = input_path();
