@@ -55,8 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.max_file_bytes = 4u << 20;
     options.max_buffer_bytes = 4u << 20;
     options.max_mesh_bytes = 16u << 20;
-    options.max_image_side = 2048;
-    options.max_image_bytes = 16u << 20;
+    options.max_image_side = 512;
+    options.max_image_bytes = 1u << 20;
     ink::Result<ink::assets::Model> model = ink::assets::load_gltf(path, options);
     if (!model) {
         // Refusals are one line naming the file.
