@@ -192,8 +192,8 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         if (node.parent >= 0) {
             const Node& parent = out.nodes[static_cast<std::size_t>(node.parent)];
             node.world = parent.world * scene::local_matrix(node.transform);
-            node.style = parent.style;
-            node.outline = parent.outline;
+            node.inkwell = parent.inkwell;
+            node.inkwell_origins = parent.inkwell_origins;
         } else {
             node.world = scene::local_matrix(node.transform);
         }
@@ -203,8 +203,7 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
                                                   "applied) holds NaN or infinity");
             return;
         }
-        apply_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node.style,
-                             node.outline, diag);
+        merge_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node, diag);
         for (std::uint32_t child : node.children) {
             queue.push_back(child);
         }

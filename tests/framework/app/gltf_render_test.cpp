@@ -6,6 +6,7 @@
 #include <ink/gpu/vulkan/context.hpp>
 #include <ink/render/procedural.hpp>
 #include <ink/scene/hierarchy.hpp>
+#include <ink/styles/builtin.hpp>
 #include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,7 @@ class GltfRender : public ::testing::Test {
             GTEST_SKIP() << created.error().message;
         }
         m_app = std::move(*created);
+        m_app->add_plugin(styles::BuiltinStyles{});
     }
     void TearDown() override {
         m_app.reset();

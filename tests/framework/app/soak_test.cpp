@@ -7,6 +7,7 @@
 #include <ink/app/app.hpp>
 #include <ink/app/level.hpp>
 #include <ink/gpu/vulkan/context.hpp>
+#include <ink/styles/builtin.hpp>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +66,7 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
         GTEST_SKIP() << created.error().message;
     }
     app::App& app = **created;
+    app.add_plugin(styles::BuiltinStyles{});
     const std::filesystem::path scene = soak_scene();
     auto level = app::load_scene_file(app, scene);
     ASSERT_TRUE(level) << level.error().message;

@@ -7,6 +7,7 @@
 #include <ink/gpu/vulkan/context.hpp>
 #include <ink/platform/window.hpp>
 #include <ink/render/hud.hpp>
+#include <ink/styles/builtin.hpp>
 #include <ink/test/window_manager.hpp>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,7 @@ TEST(Swapchain, ResizesMinimisesAndACloseMidFrame) {
         auto created = app::App::create(options);
         ASSERT_TRUE(created) << created.error().message;
         app::App& app = **created;
+        app.add_plugin(styles::BuiltinStyles{});
         const std::filesystem::path scene =
             std::filesystem::path(INK_SOURCE_DIR) / "assets/scenes/style-mix.gltf";
         auto level = app::load_scene_file(app, scene);
