@@ -15,6 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(INK_BUILD_TESTS "Build the test suite" ON)
 option(INK_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(INK_FUZZ "Build the libFuzzer targets (clang; the fuzz preset, scripts/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(install)
@@ -64,6 +65,8 @@ set_target_properties(ink_inkwell PROPERTIES EXPORT_NAME Inkwell)
 if(INK_BUILD_TESTS OR INK_BUILD_BENCHMARKS)
     enable_testing()
     add_subdirectory(tests)
+elseif(INK_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 
 ink_install_package()

@@ -176,25 +176,26 @@ int main(int argc, char** argv) {
                    "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
         ->capture_default_str();
     app.add_option("--frames", opt.frames, "measured frames per style and round")
-        ->check(CLI::Range(1, 1000000))
+        ->check(ink::tools::number_in({1, 1000000, true}))
         ->capture_default_str();
     app.add_option("--warmup", opt.warmup, "unrecorded frames before each measured segment")
-        ->check(CLI::Range(0, 1000000))
+        ->check(ink::tools::number_in({0, 1000000, true}))
         ->capture_default_str();
     app.add_option("--rounds", opt.rounds, "rounds; each measures every style once, in turn")
-        ->check(CLI::Range(1, 10000))
+        ->check(ink::tools::number_in({1, 10000, true}))
         ->capture_default_str();
     ink::tools::add_size_options(app, opt.width, opt.height, "render");
     ink::tools::add_device_option(app, opt.device);
     app.add_option("--seed", opt.seed,
                    "where on the camera path frame 0 lies (same seed, same frames)")
+        ->check(ink::tools::number_in({0, 4294967295.0, true}))
         ->capture_default_str();
     app.add_option("--outline", opt.outline,
                    "outlines every style is measured with: a comma list of none, hull, edges, "
                    "both (e.g. none,hull,edges,both); a segment with one is named style+method")
         ->capture_default_str();
     app.add_option("--outline-width", opt.outline_width, "outline width in pixels")
-        ->check(CLI::Range(0.01f, 1000.0f))
+        ->check(ink::tools::number_in({0.01, 1000}))
         ->capture_default_str();
     app.add_option("--outline-color", opt.outline_color, "outline colour RRGGBB")
         ->capture_default_str();

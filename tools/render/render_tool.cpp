@@ -222,7 +222,7 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
                    "shading style for every object: " + styles +
                        " (default: the scene's own, plain for --mesh)");
     cli.add_option("--shades", opt.shades, "n_s, shades per channel for the cel styles (default 4)")
-        ->check(CLI::Range(1, 16));
+        ->check(tools::number_in({1, 16, true}));
     cli.add_option("--tam", opt.tam,
                    "Tonal Art Map of the hatching styles: hatch, crosshatch, stipple, splotch or "
                    "a TAM folder (default: the scene's own, hatch)");
@@ -235,14 +235,14 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
                    "(triplanar) or screen")
         ->check(CLI::IsMember({"uv", "object", "screen"}));
     cli.add_option("--hatch-scale", opt.hatch_scale, "TAM tiles per UV unit (default 4)")
-        ->check(CLI::Range(1e-3, 1000.0));
+        ->check(tools::number_in({0, 1000, false, true}));
     cli.add_option("--outline", opt.outline,
                    "outline for every object: hull, edges, both, or none to remove the scene's "
                    "(default: the scene's own)")
         ->check(CLI::IsMember({"none", "hull", "edges", "both"}));
     cli.add_option("--outline-width", opt.outline_width,
                    "outline width in pixels, for every object's outline (default 2)")
-        ->check(CLI::Range(0.01f, 1000.0f));
+        ->check(tools::number_in({0.01, 1000}));
     cli.add_option("--outline-color", opt.outline_color,
                    "outline colour RRGGBB as it shows on screen, for every object's outline "
                    "(default 000000)");
@@ -253,15 +253,16 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
         ->capture_default_str();
     cli.add_option("--distance", opt.distance,
                    "camera distance from the scene bounds' centre (default: the bounds fit)")
-        ->check(CLI::PositiveNumber);
+        ->check(tools::number_in({0, 1e9, false, true}));
     cli.add_option("--fov", opt.fov, "vertical field of view in degrees (default 45.8)")
-        ->check(CLI::Range(1.0f, 179.0f));
+        ->check(tools::number_in({1, 179}));
     cli.add_option("--azimuth", opt.azimuth,
                    "camera angle about the vertical axis in degrees; 0 looks from +Z, 90 from +X "
-                   "(default 26.6)");
+                   "(default 26.6)")
+        ->check(tools::number_in({-1e6, 1e6}));
     cli.add_option("--elevation", opt.elevation,
                    "camera angle above the horizon in degrees (default 21.9)")
-        ->check(CLI::Range(-89.0f, 89.0f));
+        ->check(tools::number_in({-89, 89}));
     tools::add_size_options(cli, opt.width, opt.height, "image");
     cli.add_flag("--hud", opt.hud, "draw the statistics overlay (FPS, frame and GPU pass times)");
     cli.add_option("--out", opt.out, "output image (.png)")->capture_default_str();
@@ -269,7 +270,7 @@ void add_options(CLI::App& cli, Options& opt, const std::string& styles) {
     tools::add_device_option(cli, opt.device);
     cli.add_option("--falloff-k", opt.falloff_k,
                    "k of the default lights' diffuse fall-off DFO = min(k/r^2, 1)")
-        ->check(CLI::PositiveNumber)
+        ->check(tools::number_in({0.0, 1e12, false, true}))
         ->capture_default_str();
 }
 

@@ -2,7 +2,6 @@
 #include "inkwell_extras.hpp"
 #include "validate.hpp"
 
-#include <ink/assets/mesh_processing.hpp>
 #include <ink/scene/hierarchy.hpp>
 
 #include <glm/gtc/quaternion.hpp>
@@ -10,7 +9,6 @@
 
 #include <cmath>
 #include <deque>
-#include <map>
 #include <string>
 
 namespace ink::assets::detail {
@@ -18,14 +16,32 @@ namespace {
 
 // A glTF matrix as TRS (scene::decompose puts a reflection in scale.x). Shear and projection
 // cannot be represented: warned.
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            if (!std::isfinite(m[c][r])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 scene::Transform decompose_matrix(const std::vector<double>& m, const std::string& path,
-                                  Diagnostics& diag) {
+                                  const std::string& name, Diagnostics& diag) {
     float values[16];
     for (int i = 0; i < 16; ++i) {
         values[i] = static_cast<float>(m[static_cast<std::size_t>(i)]);
     }
     const glm::mat4 matrix = glm::make_mat4(values); // glTF is column-major, as glm
     const scene::Transform t = scene::decompose(matrix);
+    if (!finite(scene::local_matrix(t))) {
+        // Finite numbers whose squares overflow (the scale is a vector length): not drawable.
+        diag.error(path + "/matrix", "node \"" + name +
+                                         "\" decomposes to NaN or infinity "
+                                         "(values too large for 32-bit floats)");
+        return t;
+    }
     const glm::mat4 back = scene::local_matrix(t);
     float error = 0.0f;
     float size = 1.0f;
@@ -43,9 +59,9 @@ scene::Transform decompose_matrix(const std::vector<double>& m, const std::strin
 }
 
 scene::Transform node_transform(const tinygltf::Node& node, const std::string& path,
-                                Diagnostics& diag) {
+                                const std::string& name, Diagnostics& diag) {
     if (node.matrix.size() == 16) {
-        return decompose_matrix(node.matrix, path, diag);
+        return decompose_matrix(node.matrix, path, name, diag);
     }
     scene::Transform t;
     if (node.translation.size() == 3) {
@@ -136,7 +152,7 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         Node& node = out.nodes[i];
         const std::string path = json_path("nodes", i);
         node.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
-        node.transform = node_transform(src, path, diag);
+        node.transform = node_transform(src, path, node.name, diag);
         node.camera = src.camera;
         node.extras = to_json(src.extras);
         if (const int light = node_light(src); light >= 0) {
@@ -158,15 +174,18 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         diag.warn("/animations", "animations are ignored");
     }
 
+    if (diag.failed()) {
+        return;
+    }
     // Parents before children (validate_nodes proved the graph is a forest): world matrices,
-    // inherited styles, mirrored meshes.
+    // inherited styles. A mirroring (negative-determinant) node draws its meshes as they are: the
+    // renderer flips the front face for it from the live world matrix (KEY_FRONT_CLOCKWISE).
     std::deque<std::uint32_t> queue;
     for (std::size_t i = 0; i < out.nodes.size(); ++i) {
         if (out.nodes[i].parent < 0) {
             queue.push_back(static_cast<std::uint32_t>(i));
         }
     }
-    std::map<std::uint32_t, std::uint32_t> mirrored;
     while (!queue.empty()) {
         const std::uint32_t i = queue.front();
         queue.pop_front();
@@ -179,22 +198,13 @@ void build_nodes(const tinygltf::Model& model, BuiltMeshes built, Diagnostics& d
         } else {
             node.world = scene::local_matrix(node.transform);
         }
-        merge_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node, diag);
-        if (glm::determinant(glm::mat3(node.world)) < 0.0f) {
-            // Mirrored in world space: draw copies with reversed winding so front faces stay
-            // counter-clockwise on screen (glTF 2.0, 3.7.4).
-            for (std::uint32_t& mesh : node.meshes) {
-                auto [it, inserted] = mirrored.try_emplace(mesh, 0u);
-                if (inserted) {
-                    scene::MeshData copy = out.meshes[mesh];
-                    reverse_winding(copy);
-                    copy.name += " (mirrored)";
-                    it->second = static_cast<std::uint32_t>(out.meshes.size());
-                    out.meshes.push_back(std::move(copy));
-                }
-                mesh = it->second;
-            }
+        if (!finite(node.world)) {
+            diag.error(json_path("nodes", i), "node \"" + node.name +
+                                                  "\": its world transform (the parent chain "
+                                                  "applied) holds NaN or infinity");
+            return;
         }
+        merge_inkwell_extras(model.nodes[i].extras, json_path("nodes", i) + "/extras", node, diag);
         for (std::uint32_t child : node.children) {
             queue.push_back(child);
         }

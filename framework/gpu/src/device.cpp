@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdlib>
 #include <cstring>
 
 namespace ink::gpu {
@@ -174,6 +175,11 @@ Result<std::unique_ptr<Device>> Device::create(std::unique_ptr<Context> context,
     INK_TRY(d.create_frames());
     INK_TRY(d.create_defaults(*dev));
     d.pipeline_cache_path = options.pipeline_cache;
+    d.inject_lost_at = options.inject_device_lost_at;
+    if (const char* env = std::getenv("INK_INJECT_DEVICE_LOST");
+        env != nullptr && d.inject_lost_at == 0) {
+        d.inject_lost_at = std::strtoull(env, nullptr, 10);
+    }
     d.load_pipeline_cache();
     return dev;
 }
@@ -231,6 +237,23 @@ std::uint32_t Device::validation_messages() const {
 
 bool Device::validation_enabled() const {
     return m_impl->context->validation_enabled();
+}
+
+LiveObjects Device::live_objects() const {
+    const DeviceImpl& d = *m_impl;
+    const AllocatorStats memory = d.allocator->stats();
+    LiveObjects live;
+    live.memory_allocations = memory.blocks;
+    live.memory_bytes = memory.block_bytes;
+    live.buffers = static_cast<std::uint32_t>(d.buffers.live());
+    live.images = static_cast<std::uint32_t>(d.images.live());
+    live.descriptor_sets = static_cast<std::uint32_t>(d.sets.live() + d.retired_sets.size());
+    for (const FrameSlot& f : d.frames) {
+        live.descriptor_sets += f.transient_sets;
+    }
+    live.retired = static_cast<std::uint32_t>(d.retired_buffers.size() + d.retired_images.size() +
+                                              d.retired_sets.size());
+    return live;
 }
 
 Result<BufferId> Device::create_buffer(const BufferDesc& desc) {

@@ -1,11 +1,8 @@
 # Asset tests. `unit`: everything built from files the tests generate. `loader`: the corpora
 # under ../shared/corpus/ and /usr/share/assimp/models/glTF2/, each file in a child process.
-# zlib writes the test PNGs (including a real decompression bomb); Debian: zlib1g-dev.
-find_package(ZLIB REQUIRED)
 ink_add_test(assets_tests
     SOURCES
         geometry_test.cpp
-        gltf_writer.cpp
         image_decoder_test.cpp
         limits_test.cpp
         materials_test.cpp
@@ -13,7 +10,7 @@ ink_add_test(assets_tests
         scene_import_test.cpp
         security_test.cpp
         validation_test.cpp
-    LIBS ink::assets nlohmann_json::nlohmann_json PkgConfig::OIIO ZLIB::ZLIB
+    LIBS ink::assets ink::test_gltf ink::test_corpus nlohmann_json::nlohmann_json PkgConfig::OIIO
     LABELS unit
     TIMEOUT 300)
 # White-box tests call the tinygltf bridge directly to prove its exception guard.
@@ -21,8 +18,8 @@ target_include_directories(assets_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/
 
 # Node extras read through the application's style library (the built-in styles).
 ink_add_test(assets_extras_tests
-    SOURCES extras_test.cpp gltf_writer.cpp
-    LIBS ink::app ink::styles nlohmann_json::nlohmann_json PkgConfig::OIIO ZLIB::ZLIB
+    SOURCES extras_test.cpp
+    LIBS ink::app ink::styles ink::test_gltf nlohmann_json::nlohmann_json PkgConfig::OIIO
     LABELS unit)
 
 # One child process per corpus file (fork), so these run alone in their own executable.

@@ -2,13 +2,12 @@
 // over its parent's, and the application's style library reads it (app::parse_node_looks, the
 // parser levels and presets use): values, inheritance, unknown keys warn once, bad values are
 // errors naming the JSON pointer of the node that wrote them.
-#include "gltf_writer.hpp"
-
 #include <ink/app/level.hpp>
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/ecs/world.hpp>
 #include <ink/styles/builtin.hpp>
 #include <ink/styles/cel_params.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,7 @@
 // Geometry through the loader: triangulation, generated and outline normals, NaN handling,
 // negative-determinant nodes, bounds, cameras and lights. All files are generated.
-#include "gltf_writer.hpp"
-
 #include <ink/assets/gltf_loader.hpp>
+#include <ink/test/gltf_writer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -77,9 +76,11 @@ TEST_F(Geometry, NormalsAreGeneratedWhenMissing) {
     expect_near(mesh.bounds_max, glm::vec3(0.5f));
 }
 
-// World-space winding agrees with the world-space normal for every triangle a node draws.
+// World-space winding agrees with the world-space normal for every triangle a node draws, once
+// the renderer's front-face flip for mirroring nodes (negative determinant) is applied.
 void expect_front_faces_outward(const Model& model, const Node& node) {
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(node.world)));
+    const float flip = glm::determinant(glm::mat3(node.world)) < 0.0f ? -1.0f : 1.0f;
     for (std::uint32_t m : node.meshes) {
         const scene::MeshData& mesh = model.meshes[m];
         for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
@@ -92,12 +93,14 @@ void expect_front_faces_outward(const Model& model, const Node& node) {
             }
             const glm::vec3 winding = glm::cross(p[1] - p[0], p[2] - p[0]);
             const glm::vec3 normal = normal_matrix * mesh.vertices[mesh.indices[t]].normal;
-            EXPECT_GT(glm::dot(winding, normal), 0.0f) << node.name << " draws a back face";
+            EXPECT_GT(flip * glm::dot(winding, normal), 0.0f) << node.name << " draws a back face";
         }
     }
 }
 
-TEST_F(Geometry, NegativeScaleNodesDrawMirroredWinding) {
+// Issue 13: mirroring nodes draw the authored mesh (no reversed copy): the renderer flips the
+// front face from the world matrix, and flipping in both places drew the inside faces.
+TEST_F(Geometry, NegativeScaleNodesShareTheAuthoredMesh) {
     GltfWriter w;
     const int pos = w.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     const int nrm = w.normals({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
@@ -115,10 +118,12 @@ TEST_F(Geometry, NegativeScaleNodesDrawMirroredWinding) {
     for (const Node& node : model.nodes) {
         expect_front_faces_outward(model, node);
     }
-    EXPECT_NE(model.nodes[1].meshes, model.nodes[0].meshes);
-    EXPECT_EQ(model.nodes[2].meshes, model.nodes[1].meshes) << "one mirrored copy, shared";
-    EXPECT_EQ(model.nodes[4].meshes, model.nodes[0].meshes) << "two mirrors cancel";
-    EXPECT_EQ(model.meshes.size(), 2u);
+    EXPECT_EQ(model.meshes.size(), 1u) << "no mirrored copies";
+    EXPECT_EQ(model.nodes[1].meshes, model.nodes[0].meshes);
+    EXPECT_EQ(model.nodes[2].meshes, model.nodes[0].meshes);
+    EXPECT_EQ(model.nodes[4].meshes, model.nodes[0].meshes);
+    EXPECT_LT(glm::determinant(glm::mat3(model.nodes[1].world)), 0.0f);
+    EXPECT_GT(glm::determinant(glm::mat3(model.nodes[4].world)), 0.0f) << "two mirrors cancel";
     EXPECT_LT(model.nodes[2].transform.scale.x * model.nodes[2].transform.scale.y *
                   model.nodes[2].transform.scale.z,
               0.0f);
@@ -239,6 +244,60 @@ TEST_F(Geometry, CamerasLightsAndMatrices) {
     EXPECT_EQ(model.nodes[2].light, 0);
     EXPECT_EQ(model.nodes[3].light, 1);
     EXPECT_TRUE(warned(model, "draws nothing"));
+}
+
+// Issue 13: KHR_mesh_quantization, as gltfpack writes it: integer positions, normals and UVs,
+// normalized or not, 4-byte aligned elements, the node's transform doing the dequantization.
+TEST_F(Geometry, MeshQuantizationIsDequantizedByTheNode) {
+    auto bytes = [](const auto& values) {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
+        return std::vector<std::uint8_t>(p, p + values.size() * sizeof(values[0]));
+    };
+    GltfWriter w;
+    w.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    w.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    // SHORT positions (not normalized), BYTE normalized normals, USHORT normalized UVs.
+    const std::vector<std::int16_t> shorts = {0, 0, 0, 0, 1000, 0, 0, 0, 0, 2000, 0, 0};
+    const std::vector<std::int8_t> normals = {0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0};
+    const std::vector<std::uint16_t> uvs = {0, 0, 65535, 0, 0, 65535};
+    const int pos = w.accessor(w.view(bytes(shorts), 8), SHORT, 3, "VEC3");
+    w.doc["accessors"][pos]["min"] = {0, 0, 0};
+    w.doc["accessors"][pos]["max"] = {1000, 2000, 0};
+    const int nrm = w.accessor(w.view(bytes(normals), 4), BYTE, 3, "VEC3", 0, true);
+    const int uv = w.accessor(w.view(bytes(uvs)), USHORT, 3, "VEC2", 0, true);
+    // UNSIGNED_BYTE normalized positions, SHORT normalized normals, BYTE (integer) UVs.
+    const std::vector<std::uint8_t> ubytes = {0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0};
+    const std::vector<std::int16_t> snormals = {0, 32767, 0, 0, 0, 32767, 0, 0, 0, 32767, 0, 0};
+    const std::vector<std::int8_t> buvs = {0, 0, 3, 0, 0, -2};
+    const int pos2 = w.accessor(w.view(ubytes, 4), UBYTE, 3, "VEC3", 0, true);
+    w.doc["accessors"][pos2]["min"] = {0, 0, 0};
+    w.doc["accessors"][pos2]["max"] = {1, 1, 0};
+    const int nrm2 = w.accessor(w.view(bytes(snormals), 8), SHORT, 3, "VEC3", 0, true);
+    const int uv2 = w.accessor(w.view(bytes(buvs)), BYTE, 3, "VEC2");
+    const int shorts_mesh =
+        w.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}}});
+    const int bytes_mesh =
+        w.mesh({{"attributes", {{"POSITION", pos2}, {"NORMAL", nrm2}, {"TEXCOORD_0", uv2}}}});
+    w.node({{"mesh", shorts_mesh}, {"scale", {0.001, 0.001, 0.001}}});
+    w.node({{"mesh", bytes_mesh}, {"translation", {5, 0, 0}}, {"scale", {2, 2, 2}}});
+    w.scene({0, 1});
+    const Model model = load(w);
+    ASSERT_EQ(model.meshes.size(), 2u);
+    const scene::MeshData& a = model.meshes[0];
+    expect_near(a.vertices[1].position, {1000, 0, 0});
+    expect_near(a.vertices[2].position, {0, 2000, 0});
+    expect_near(a.vertices[0].normal, {0, 0, 1});
+    EXPECT_TRUE(a.has_uv);
+    EXPECT_FLOAT_EQ(a.vertices[1].uv.x, 1.0f);
+    EXPECT_FLOAT_EQ(a.vertices[2].uv.y, 1.0f);
+    const scene::MeshData& b = model.meshes[1];
+    expect_near(b.vertices[1].position, {1, 0, 0});
+    expect_near(b.vertices[2].normal, {0, 1, 0});
+    EXPECT_FLOAT_EQ(b.vertices[1].uv.x, 3.0f);
+    EXPECT_FLOAT_EQ(b.vertices[2].uv.y, -2.0f);
+    // The node scales do the dequantization: world bounds in metres.
+    expect_near(model.bounds_min, {0, 0, 0});
+    expect_near(model.bounds_max, {7, 2, 0});
 }
 
 } // namespace

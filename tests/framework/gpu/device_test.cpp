@@ -1,4 +1,5 @@
 // GPU tests of the Vulkan core on lavapipe with validation on (see ink/test/gpu_fixture.hpp).
+#include <ink/core/log.hpp>
 #include <ink/gpu/device.hpp>
 #include <ink/gpu/readback.hpp>
 #include <ink/gpu/vulkan/device_impl.hpp>
@@ -8,6 +9,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -288,6 +291,72 @@ TEST(DeviceCache, PipelineCacheIsSavedAndReloaded) {
     }
     EXPECT_GT(std::filesystem::file_size(path), 16u);
     std::filesystem::remove_all(dir);
+}
+
+// Issue 13: with VK_INSTANCE_LAYERS naming the validation layer (how many people turn it on),
+// the loader's informational notes about the variable are not validation messages; a real one
+// still counts.
+TEST(DeviceValidation, LoaderNotesAreNotCountedButLayerMessagesAre) {
+    ::setenv("VK_INSTANCE_LAYERS", "VK_LAYER_KHRONOS_validation", 1);
+    DeviceOptions options;
+    options.validation = true;
+    options.pipeline_cache = "none";
+    auto dev = ink::gpu::Device::create(options);
+    ::unsetenv("VK_INSTANCE_LAYERS");
+    if (!dev) {
+        GTEST_SKIP() << dev.error().message;
+    }
+    EXPECT_EQ((*dev)->validation_messages(), 0u) << "the loader's notes were counted";
+    // A zero-sized buffer breaks VUID-VkBufferCreateInfo-size-00912. Its message is not
+    // printed: a validation line in a test's output fails the test (cmake/testing.cmake).
+    ink::log::set_level(ink::log::Level::Off);
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    const VkDevice vk = (*dev)->impl().device;
+    if (vkCreateBuffer(vk, &info, nullptr, &buffer) == VK_SUCCESS) {
+        vkDestroyBuffer(vk, buffer, nullptr);
+    }
+    ink::log::set_level(ink::log::Level::Info);
+    EXPECT_GE((*dev)->validation_messages(), 1u) << "a layer error was not counted";
+}
+
+// Issue 13: an injected VK_ERROR_DEVICE_LOST at frame K fails that frame's submit with
+// ErrorKind::DeviceLost (exit code 3), every later frame fails at once, and nothing waits: the
+// device is torn down within 2 s of the loss.
+TEST(DeviceLoss, InjectedLossFailsThatFrameAndEveryLaterOne) {
+    const auto before = ink::gpu::Context::process_validation_counts().total();
+    DeviceOptions options;
+    options.validation = true;
+    options.pipeline_cache = "none";
+    options.inject_device_lost_at = 3;
+    auto dev = ink::gpu::Device::create(options);
+    if (!dev) {
+        GTEST_SKIP() << dev.error().message;
+    }
+    ink::gpu::Device& d = **dev;
+    for (int frame = 1; frame <= 2; ++frame) {
+        ASSERT_TRUE(d.begin_frame());
+        ASSERT_TRUE(d.submit_frame()) << "frame " << frame;
+    }
+    ASSERT_TRUE(d.begin_frame());
+    const auto lost_at = std::chrono::steady_clock::now();
+    auto submitted = d.submit_frame();
+    ASSERT_FALSE(submitted);
+    EXPECT_EQ(submitted.error().kind, ink::ErrorKind::DeviceLost);
+    EXPECT_EQ(submitted.error().exit_code(), 3);
+    EXPECT_NE(submitted.error().message.find("device was lost"), std::string::npos);
+    EXPECT_NE(submitted.error().message.find("frame 3"), std::string::npos);
+    EXPECT_TRUE(d.lost());
+    auto next = d.begin_frame();
+    ASSERT_FALSE(next);
+    EXPECT_EQ(next.error().kind, ink::ErrorKind::DeviceLost);
+    d.wait_idle();
+    dev->reset();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - lost_at).count();
+    EXPECT_LT(seconds, 2.0);
+    EXPECT_EQ(ink::gpu::Context::process_validation_counts().total(), before);
 }
 
 } // namespace

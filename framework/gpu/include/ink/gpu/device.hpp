@@ -27,7 +27,14 @@ struct DeviceOptions {
     /// On-disk VkPipelineCache; empty: $XDG_CACHE_HOME/inkwell (or ~/.cache/inkwell). "none"
     /// disables it.
     std::filesystem::path pipeline_cache;
+    /// Test aid: the submit of frame `inject_device_lost_at` (a frame serial, 1 = the first)
+    /// fails with VK_ERROR_DEVICE_LOST and the device stays lost; 0 never. The environment
+    /// variable INK_INJECT_DEVICE_LOST=K sets it when this is 0 (docs/errors.md).
+    std::uint64_t inject_device_lost_at = 0;
 };
+
+/// How long a frame's fence may take before the device counts as lost (a hung GPU).
+inline constexpr double GPU_HANG_SECONDS = 30.0;
 
 /// Facts about the chosen device, for logs and reports.
 struct DeviceInfo {
@@ -44,6 +51,18 @@ struct DeviceInfo {
 struct CompletedTimestamps {
     std::uint64_t serial = 0;         ///< frame serial the ticks belong to
     std::vector<std::uint64_t> ticks; ///< in write_timestamp() order; raw device ticks
+};
+
+/// GPU objects alive now (soak tests and leak checks: flat over a long run).
+struct LiveObjects {
+    std::uint32_t memory_allocations = 0; ///< VkDeviceMemory objects (allocator blocks)
+    std::uint64_t memory_bytes = 0;       ///< bytes in those allocations
+    std::uint32_t buffers = 0;
+    std::uint32_t images = 0;
+    /// Descriptor sets allocated: persistent ones (alive or awaiting deferred release) plus the
+    /// transient sets each frame slot holds until its pool is reset.
+    std::uint32_t descriptor_sets = 0;
+    std::uint32_t retired = 0; ///< objects awaiting deferred destruction
 };
 
 /// Frames recorded at once on the CPU while the GPU works on earlier ones.
@@ -68,6 +87,10 @@ class Device {
     /// Validation warnings + errors seen so far (0 when validation is off).
     [[nodiscard]] std::uint32_t validation_messages() const;
     [[nodiscard]] bool validation_enabled() const;
+    /// Whether the device was lost: every later frame fails with ErrorKind::DeviceLost.
+    [[nodiscard]] bool lost() const;
+    /// Counts of live GPU objects (cheap; no Vulkan calls).
+    [[nodiscard]] LiveObjects live_objects() const;
 
     // Resources ------------------------------------------------------------------------------
     Result<BufferId> create_buffer(const BufferDesc& desc);
@@ -121,7 +144,8 @@ class Device {
     [[nodiscard]] std::uint32_t frame_slot() const;
     /// Timestamps of the newest frame that completed since the last call, if any.
     std::optional<CompletedTimestamps> take_completed_timestamps();
-    /// Blocks until the GPU is idle (setup, resize, readback for screenshots, teardown).
+    /// Blocks until the GPU is idle (setup, resize, readback for screenshots, teardown). On a
+    /// lost device it returns at once (lost() says so).
     void wait_idle();
     /// Whether the frame with this serial is known to have completed on the GPU.
     [[nodiscard]] bool frame_completed(std::uint64_t serial) const;

@@ -60,6 +60,8 @@ class Pool {
         m_free.push_back(h.index);
         return out;
     }
+    /// Slots holding a value.
+    [[nodiscard]] std::size_t live() const { return m_slots.size() - m_free.size(); }
     template <class F>
     void for_each(F&& f) {
         for (Slot& s : m_slots) {
@@ -114,8 +116,9 @@ struct FrameSlot {
     OwnedFence fence;
     OwnedDescriptorPool descriptors;
     OwnedQueryPool queries;
-    std::uint64_t serial = 0;     ///< serial of the frame last submitted in this slot
-    std::uint32_t timestamps = 0; ///< timestamps written by that frame
+    std::uint64_t serial = 0;         ///< serial of the frame last submitted in this slot
+    std::uint32_t timestamps = 0;     ///< timestamps written by that frame
+    std::uint32_t transient_sets = 0; ///< sets allocated from `descriptors` since its reset
     bool submitted = false;
 };
 
@@ -176,7 +179,16 @@ struct DeviceImpl {
     std::vector<VkSemaphoreSubmitInfo> submit_waits;
     std::vector<VkSemaphoreSubmitInfo> submit_signals;
 
+    // Device loss: once lost, no frame begins or submits again (docs/errors.md).
+    bool lost = false;
+    std::uint64_t inject_lost_at = 0; ///< frame serial whose submit fails (0: never)
+
     FrameSlot& frame() { return frames[current_slot]; }
+    /// The error for a failed call; VK_ERROR_DEVICE_LOST also marks the device lost.
+    Error failed(VkResult result, std::string_view what);
+    /// Waits for a fence in slices, so a hung GPU becomes a device loss after GPU_HANG_SECONDS
+    /// instead of a wait forever.
+    Result<void> wait_fence(VkFence fence, std::string_view what);
     BufferSlot& buffer(BufferId id);
     ImageSlot& image(ImageId id);
 
