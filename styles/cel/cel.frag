@@ -26,8 +26,8 @@ void main() {
     vec3 n = surface_normal();
     // Fields are read one by one: copying the whole ObjectData costs every fragment a 272-byte
     // load on drivers that do not drop the unused part.
-    vec4 emissive = objects[v_object].emissive;
-    bool unlit = emissive.w > 0.5; // KHR_materials_unlit: shaded as if fully lit
+    vec4 emissive = draw.emissive;
+    bool unlit = UNLIT; // KHR_materials_unlit: shaded as if fully lit
     vec3 color;
     if (CEL_MODE == CEL_BANDS) {
         float intensity = 1.0;

@@ -47,4 +47,16 @@ layout(set = 0, binding = 1, std430) readonly buffer Objects {
 
 layout(set = 1, binding = 0) uniform sampler2D u_base_color;
 
+// Scene-pass draws: push constants mirroring render::DrawConstants, the ObjectData fields every
+// vertex or fragment reads. llvmpipe loads them once per draw; a read of objects[] gathers per
+// pixel, so shaders read objects[v_object] only for the rest (style data, ids, normal matrix).
+layout(push_constant) uniform DrawConstants {
+    mat4 model;
+    vec4 base_color;
+    vec4 emissive;     // w = 1 for unlit
+    vec4 uv_transform; // xy offset, zw scale
+    uint object;       // index into objects[]
+    float alpha_cutoff;
+} draw;
+
 #endif
