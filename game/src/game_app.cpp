@@ -13,7 +13,10 @@
 #include <ink/tools/cli.hpp>
 #include <ink/tools/image_file.hpp>
 
+#include <algorithm>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace ink::game {
 namespace {
@@ -70,12 +73,10 @@ void capture_mouse(GameState& g, bool capture) {
 
 // Whether any pass of the renderer draws outlines (an outline plugin adds one).
 bool outlines_drawn(app::App& app) {
-    for (const std::string& name : app.renderer().pass_names()) {
-        if (name.find("outline") != std::string::npos) {
-            return true;
-        }
-    }
-    return false;
+    // The outline plugin's passes (styles/outline): the inverted hull and the edge pass.
+    const std::vector<std::string> names = app.renderer().pass_names();
+    return std::find(names.begin(), names.end(), "hull") != names.end() ||
+           std::find(names.begin(), names.end(), "edges") != names.end();
 }
 
 // A view key pressed (by the player or a script): styles, outlines, HUD, panel.

@@ -214,15 +214,15 @@ TEST_F(Extras, UnregisteredStylesAreRefusedOrDrawnAsTheDefaultWithOneWarning) {
     // A root in a style no plugin registered, with its own key and an outline; a child inherits
     // it, a grandchild picks a registered style.
     Result<Model> model = load({{"inkwell",
-                                 {{"style", "hatch"},
-                                  {"hatch_scale", 2.0},
+                                 {{"style", "watercolour"},
+                                  {"wash", 2.0},
                                   {"outline", {{"method", "edges"}, {"width", 1.5}}}}}},
                                nullptr, {{"inkwell", {{"style", "cel-bands"}}}});
     ASSERT_TRUE(model) << model.error().message;
     auto refused = looks(*model);
     ASSERT_FALSE(refused) << "the default: a misspelt style is an error";
     EXPECT_NE(refused.error().message.find("/nodes/0/extras/inkwell/style: unknown style "
-                                           "\"hatch\""),
+                                           "\"watercolour\""),
               std::string::npos)
         << refused.error().message;
 
@@ -231,11 +231,12 @@ TEST_F(Extras, UnregisteredStylesAreRefusedOrDrawnAsTheDefaultWithOneWarning) {
         app::parse_node_looks(m_styles, *model, "x.gltf", m_warnings, app::UnknownStyle::Plain);
     ASSERT_TRUE(l) << l.error().message;
     // One warning for the style, none for its keys where it is missing; the grandchild in a
-    // registered style inherits hatch_scale, a key cel-bands does not know.
+    // registered style inherits wash, a key cel-bands does not know.
     ASSERT_EQ(m_warnings.size(), 2u);
-    EXPECT_NE(m_warnings[1].find("hatch_scale"), std::string::npos) << m_warnings[1];
-    EXPECT_EQ(m_warnings[0], "x.gltf: style \"hatch\" is not registered (registered: plain, "
-                             "cel-rgb, cel-hsl, cel-bands); its nodes are drawn as plain");
+    EXPECT_NE(m_warnings[1].find("wash"), std::string::npos) << m_warnings[1];
+    EXPECT_EQ(m_warnings[0], "x.gltf: style \"watercolour\" is not registered (registered: "
+                             "plain, cel-rgb, cel-hsl, cel-bands, hatch, combined); its nodes "
+                             "are drawn as plain");
     for (int node : {0, 1}) {
         ASSERT_TRUE((*l)[node] && (*l)[node]->style && (*l)[node]->outline) << node;
         EXPECT_EQ(applied(*(*l)[node]).first, "plain") << node;
