@@ -40,7 +40,7 @@ void expect_hud_right(app::App& app, const std::string& when) {
     ASSERT_GT(f.frames, 0u) << when;
     EXPECT_TRUE(std::isfinite(f.fps) && f.fps > 0.0) << when;
     EXPECT_TRUE(std::isfinite(f.mean_ms) && f.mean_ms >= 0.0) << when;
-    EXPECT_GE(f.p99_ms, f.mean_ms * 0.0) << when;
+    EXPECT_TRUE(std::isfinite(f.p99_ms) && f.p99_ms > 0.0) << when;
     EXPECT_LE(f.frames, timing::DEFAULT_WINDOW) << when;
     if (f.gpu_frame) {
         // GPU times are two frames late, never from the future or from long ago.
