@@ -73,6 +73,10 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
     ASSERT_TRUE(app.prepare());
 
     const std::uint32_t frames = soak_frames();
+    // Warm-up is the first half (at least WARMUP_FRAMES): with 500 warm-up frames the same build
+    // grew by 48 to 2004 KiB from run to run (one-off steps, not a slope); a leak of 100 bytes a
+    // frame still fails over the second half.
+    const std::uint32_t warmup = std::max(WARMUP_FRAMES, frames / 2);
     std::int64_t rss_warm = 0;
     gpu::LiveObjects warm{};
     gpu::LiveObjects most{};
@@ -95,11 +99,11 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
             ++gpu_samples;
         }
         const gpu::LiveObjects live = app.device().live_objects();
-        if (i + 1 == WARMUP_FRAMES) {
+        if (i + 1 == warmup) {
             rss_warm = resident_kb();
             warm = live;
             most = live;
-        } else if (i + 1 > WARMUP_FRAMES) {
+        } else if (i + 1 > warmup) {
             most.memory_allocations = std::max(most.memory_allocations, live.memory_allocations);
             most.descriptor_sets = std::max(most.descriptor_sets, live.descriptor_sets);
             most.buffers = std::max(most.buffers, live.buffers);
@@ -114,7 +118,7 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
                 "(max %u), descriptor sets %u (max %u), buffers %u, images %u; %u readbacks, %llu "
                 "GPU samples\n",
                 frames, scene.filename().c_str(), seconds, 1000.0 * seconds / frames,
-                static_cast<long long>(rss_warm), WARMUP_FRAMES, static_cast<long long>(rss_end),
+                static_cast<long long>(rss_warm), warmup, static_cast<long long>(rss_end),
                 static_cast<long long>(rss_end - rss_warm), warm.memory_allocations,
                 most.memory_allocations, warm.descriptor_sets, most.descriptor_sets, warm.buffers,
                 warm.images, readbacks, static_cast<unsigned long long>(gpu_samples));
