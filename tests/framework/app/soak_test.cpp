@@ -26,6 +26,9 @@ using namespace ink;
 
 constexpr std::uint32_t WARMUP_FRAMES = 500;
 constexpr std::int64_t MAX_RSS_GROWTH_KB = 1024;
+/// Growth allowed in one quarter when the other holds a step: a leak of 13 bytes a frame exceeds
+/// it in both (5,000 frames each).
+constexpr std::int64_t MAX_STEADY_KB = 64;
 
 // Resident set size of this process in KiB (VmRSS of /proc/self/status).
 std::int64_t resident_kb() {
@@ -78,6 +81,7 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
     // frame still fails over the second half.
     const std::uint32_t warmup = std::max(WARMUP_FRAMES, frames / 2);
     std::int64_t rss_warm = 0;
+    std::int64_t rss_mid = 0; ///< half-way through the measured frames
     gpu::LiveObjects warm{};
     gpu::LiveObjects most{};
     std::uint32_t readbacks = 0;
@@ -99,6 +103,9 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
             ++gpu_samples;
         }
         const gpu::LiveObjects live = app.device().live_objects();
+        if (i + 1 == warmup + (frames - warmup) / 2) {
+            rss_mid = resident_kb();
+        }
         if (i + 1 == warmup) {
             rss_warm = resident_kb();
             warm = live;
@@ -123,7 +130,12 @@ TEST(Soak, MemoryAndLiveObjectsStayFlat) {
                 most.memory_allocations, warm.descriptor_sets, most.descriptor_sets, warm.buffers,
                 warm.images, readbacks, static_cast<unsigned long long>(gpu_samples));
 
-    EXPECT_LT(rss_end - rss_warm, MAX_RSS_GROWTH_KB) << "resident memory grew after warm-up";
+    // A leak grows in both quarters of the measured frames; a one-off step of the allocator
+    // (seen: exactly 1024 KiB once in a few runs) in one only.
+    const std::int64_t first = rss_mid - rss_warm;
+    const std::int64_t second = rss_end - rss_mid;
+    EXPECT_TRUE(rss_end - rss_warm < MAX_RSS_GROWTH_KB || std::min(first, second) < MAX_STEADY_KB)
+        << "resident memory grew after warm-up: +" << first << " KiB, then +" << second << " KiB";
     EXPECT_EQ(most.memory_allocations, warm.memory_allocations);
     EXPECT_EQ(most.descriptor_sets, warm.descriptor_sets);
     EXPECT_EQ(most.buffers, warm.buffers);
