@@ -14,7 +14,7 @@ const int CEL_BANDS = 2;
 // [first + 2 + band] band colours (write_cel_params). `pre` multiplies the quantizer's input:
 // 1 for cel itself, the TAM value when hatching comes before the cel quantizer.
 vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
-    bool unlit = emissive.w > 0.5; // KHR_materials_unlit: shaded as if fully lit
+    bool unlit = UNLIT; // KHR_materials_unlit: shaded as if fully lit
     vec3 color;
     if (CEL_MODE == CEL_BANDS) {
         // Diffuse plus specular: a bright highlight lands in the top band, the classic toon

@@ -4,10 +4,16 @@
 #ifndef INK_COLOR_GLSL
 #define INK_COLOR_GLSL
 
+// The curve's power segment 1.055 x^(1/2.4) - 0.055 as a fit in x^(1/2), x^(1/4), x^(1/8) and x,
+// within 0.012 / 255 of it over (0.0031308, 1]: three square roots instead of a pow (a log2 and
+// an exp2 polynomial per channel on llvmpipe), about 10% of a plain frame.
 vec3 srgb_encode(vec3 linear) {
     linear = clamp(linear, 0.0, 1.0);
+    vec3 s1 = sqrt(linear);
+    vec3 s2 = sqrt(s1);
+    vec3 s3 = sqrt(s2);
+    vec3 hi = 0.64238559 * s1 + 0.71208903 * s2 - 0.33686147 * s3 - 0.01756997 * linear;
     vec3 lo = linear * 12.92;
-    vec3 hi = 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055;
     return mix(hi, lo, lessThanEqual(linear, vec3(0.0031308)));
 }
 
@@ -18,10 +24,9 @@ vec3 srgb_decode(vec3 encoded) {
     return mix(hi, lo, lessThanEqual(encoded, vec3(0.04045)));
 }
 
-// Scalar form of srgb_encode (one pow instead of three).
+// Scalar form of srgb_encode.
 float srgb_encode(float linear) {
-    linear = clamp(linear, 0.0, 1.0);
-    return linear <= 0.0031308 ? linear * 12.92 : 1.055 * pow(linear, 1.0 / 2.4) - 0.055;
+    return srgb_encode(vec3(linear)).x;
 }
 
 #endif

@@ -1,13 +1,22 @@
 // The paper's lighting: per light, C_bright += DFO * (L_diff * diffuse + L_spec * specular +
 // L_amb) with the diffuse fall-off DFO = min(k / r^2, 1) (1 for directional lights), Lambert
 // diffuse and Phong specular. Needs frame.glsl.
+// Specialisation constants 14-16, the frame's light layout (render::light_layout): LIGHT_COUNT
+// lights (-1: loop over the frame's count, for any lights), light i of type
+// (LIGHT_TYPES >> 2i) & 3, LIGHT_SPECULAR false when no light has a specular colour. With a known
+// count the loop unrolls and each light's type folds to one path: llvmpipe shades a whole block
+// of pixels at once and would otherwise run every path and gather every light field per pixel.
 //
-// The light count is a parameter, not read here from the frame uniforms: Mesa 22.3's lavapipe
-// "inlines" uniform values that control loops and recompiles the fragment shader with them at
-// every command buffer, leaking the old code (about 650 KB a frame) and costing milliseconds.
+// The loop's count (LIGHTS_ANY pipelines) is a parameter, not read here from the frame
+// uniforms: Mesa 22.3's lavapipe "inlines" uniform values that control loops and recompiles the
+// fragment shader with them at every command buffer, leaking the old code (about 650 KB a frame) and costing milliseconds.
 // The vertex shader reads the count and passes it as a flat varying (docs/perf.md, "Soak").
 #ifndef INK_LIGHTING_GLSL
 #define INK_LIGHTING_GLSL
+
+layout(constant_id = 14) const int LIGHT_COUNT = -1;
+layout(constant_id = 15) const uint LIGHT_TYPES = 0u;
+layout(constant_id = 16) const bool LIGHT_SPECULAR = true;
 
 // Light arriving at a surface point, split so styles can use the diffuse part alone.
 struct LightSum {
@@ -17,10 +26,11 @@ struct LightSum {
 
 LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
     LightSum sum = LightSum(vec3(0.0), vec3(0.0));
+    count = LIGHT_COUNT >= 0 ? LIGHT_COUNT : count;
     float shininess = frame.params.y;
     for (int i = 0; i < count; ++i) {
         GpuLight light = frame.lights[i];
-        int type = int(light.position.w);
+        int type = LIGHT_COUNT >= 0 ? int((LIGHT_TYPES >> (2 * i)) & 3u) : int(light.position.w);
         vec3 l;
         float dfo = 1.0;
         float cone = 1.0;
@@ -42,7 +52,9 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
         }
         float diffuse = max(dot(n, l), 0.0) * cone;
         vec3 r = reflect(-l, n);
-        float specular = diffuse > 0.0 ? pow(max(dot(r, view_dir), 0.0), shininess) * cone : 0.0;
+        float specular = LIGHT_SPECULAR && diffuse > 0.0
+                             ? pow(max(dot(r, view_dir), 0.0), shininess) * cone
+                             : 0.0;
         sum.diffuse += dfo * (light.diffuse.rgb * diffuse + light.ambient.rgb);
         sum.specular += dfo * light.specular.rgb * specular;
     }

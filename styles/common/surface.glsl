@@ -3,12 +3,16 @@
 #ifndef INK_SURFACE_GLSL
 #define INK_SURFACE_GLSL
 
+#include "draw.glsl"
+
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_world_normal;
 layout(location = 2) in vec3 v_view_normal;
 layout(location = 3) in vec2 v_uv;
-layout(location = 4) flat in uint v_object;
-layout(location = 5) flat in int v_light_count; // frame.params.z, see lighting.glsl
+// The object's index into objects[]: a push constant, uniform over a draw, so llvmpipe loads the
+// object's fields once per draw instead of gathering them per pixel from a flat varying.
+#define v_object (draw.object)
+layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
@@ -22,16 +26,21 @@ layout(constant_id = 10) const bool ALPHA_MASK = false;
 // the pipeline has it and this shader writes it. Otherwise neither is computed.
 layout(constant_id = 11) const bool WRITE_NORMAL = false;
 layout(constant_id = 12) const bool WRITE_ID = false;
+// Specialisation constant 13: the object's material has a texture and its mesh UVs (the key's
+// KEY_TEXTURED). llvmpipe runs both sides of a branch, so untextured pipelines have no sampling.
+layout(constant_id = 13) const bool TEXTURED = false;
+// Specialisation constant 17: KHR_materials_unlit (the key's KEY_UNLIT): the base colour as is.
+layout(constant_id = 17) const bool UNLIT = false;
 
 // Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
 vec4 surface_base_color() {
-    vec4 c = objects[v_object].base_color;
-    if ((objects[v_object].ids.y & 1u) != 0u) {
-        vec4 t = objects[v_object].uv_transform;
+    vec4 c = draw.base_color;
+    if (TEXTURED) {
+        vec4 t = draw.uv_transform;
         vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
     }
-    if (ALPHA_MASK && c.a < uintBitsToFloat(objects[v_object].ids.z)) {
+    if (ALPHA_MASK && c.a < draw.alpha_cutoff) {
         discard;
     }
     return c;
@@ -61,9 +70,9 @@ LightSum surface_light(vec3 n) {
 }
 
 // Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials
-// (emissive.w = 1, KHR_materials_unlit) keep their base colour.
+// (UNLIT, KHR_materials_unlit) keep their base colour.
 vec3 surface_lit_color(vec3 base, vec3 n, vec4 emissive) {
-    if (emissive.w > 0.5) {
+    if (UNLIT) {
         return base;
     }
     LightSum light = surface_light(n);

@@ -50,8 +50,8 @@ float hatch_tone(float x, vec4 h) {
     }
     // Object-space triplanar. The inverse of the model's 3x3 is the transpose of the normal
     // matrix, so object position and normal come from the world ones without a varying.
-    mat3 model = mat3(objects[v_object].model);
-    vec3 origin = objects[v_object].model[3].xyz;
+    mat3 model = mat3(draw.model);
+    vec3 origin = draw.model[3].xyz;
     mat3 to_object = transpose(mat3(objects[v_object].normal_matrix)) * (scale * 0.25);
     vec3 p = to_object * (v_world_pos - origin);
     vec3 dx = to_object * dFdx(v_world_pos);
@@ -69,8 +69,8 @@ float hatch_tone(float x, vec4 h) {
 void main() {
     vec4 base = surface_base_color();
     vec3 n = surface_normal();
-    vec4 emissive = objects[v_object].emissive;
-    bool unlit = emissive.w > 0.5;
+    vec4 emissive = draw.emissive;
+    bool unlit = UNLIT;
     LightSum light = LightSum(vec3(0.0), vec3(0.0));
     float lightness = 1.0; // unlit materials are fully lit: paper white
     if (!unlit) {

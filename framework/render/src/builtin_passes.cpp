@@ -38,6 +38,9 @@ Result<void> ScenePass::record(PassContext& ctx) {
             cmd.bind_index_buffer(m.indices, gpu::IndexType::U32);
             bound_mesh = item.mesh;
         }
+        const DrawConstants constants =
+            draw_constants(frame.draws.objects[item.object], item.object);
+        cmd.push_constants(&constants, sizeof(constants));
         cmd.draw_indexed(m.index_count, 1, 0, 0, item.object);
     }
     cmd.end_pass();

@@ -87,6 +87,17 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     if (id) {
         d.spec_constants.push_back({SPEC_WRITE_ID, 1u});
     }
+    if ((key.flags & KEY_TEXTURED) != 0) {
+        d.spec_constants.push_back({SPEC_TEXTURED, 1u});
+    }
+    if ((key.flags & KEY_UNLIT) != 0) {
+        d.spec_constants.push_back({SPEC_UNLIT, 1u});
+    }
+    if (key.lights != LIGHTS_ANY) {
+        d.spec_constants.push_back({SPEC_LIGHT_COUNT, (key.lights & 0xfu) - 1u});
+        d.spec_constants.push_back({SPEC_LIGHT_TYPES, (key.lights >> 4) & 0xffffu});
+        d.spec_constants.push_back({SPEC_LIGHT_SPECULAR, (key.lights >> 20) & 1u});
+    }
     return d;
 }
 
@@ -268,6 +279,11 @@ Result<StyleValue> StyleLibrary::load_preset(const std::filesystem::path& path,
     return parse_preset(text.str(), path.string(), warnings);
 }
 
+PipelineKey StyleLibrary::any_lights_fallback(PipelineKey key) {
+    key.lights = LIGHTS_ANY;
+    return key;
+}
+
 PipelineKey StyleLibrary::near_fallback(PipelineKey key) const {
     if (const StyleProgram* p = find(key.style)) {
         key.style_bits = p->default_bits();
@@ -303,7 +319,11 @@ Result<gpu::PipelineId> StyleLibrary::pipeline(gpu::Device& device, const Pipeli
                       program->name(), key.style_bits);
             m_warned = true;
         }
-        for (const PipelineKey& k : {near_fallback(key), default_fallback(key)}) {
+        // The same look for any lights first (the light set changed since the prewarm), then
+        // the style's defaults, then the default style.
+        const PipelineKey generic = any_lights_fallback(key);
+        for (const PipelineKey& k : {generic, near_fallback(key), default_fallback(key),
+                                     near_fallback(generic), default_fallback(generic)}) {
             if (auto it = m_pipelines.find(k); it != m_pipelines.end()) {
                 return it->second;
             }
@@ -324,8 +344,9 @@ Result<void> StyleLibrary::prewarm(gpu::Device& device, std::span<const Pipeline
     m_frozen = false;
     Result<void> result;
     for (const PipelineKey& key : keys) {
-        // The fallbacks of every key exist too, so a late key can always draw.
-        const PipelineKey wanted[] = {key, near_fallback(key), default_fallback(key)};
+        // The fallbacks of every key exist too, so a late key can always draw, whatever lights.
+        const PipelineKey wanted[] = {key, near_fallback(key), default_fallback(key),
+                                      default_fallback(any_lights_fallback(key))};
         for (const PipelineKey& k : wanted) {
             if (&k != &wanted[0] && find(k.style) == nullptr) {
                 continue; // no default style: nothing to fall back on

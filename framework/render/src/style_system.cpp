@@ -86,6 +86,17 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
 
 } // namespace
 
+DrawConstants draw_constants(const ObjectData& object, std::uint32_t index) {
+    DrawConstants c;
+    c.model = object.model;
+    c.base_color = object.base_color;
+    c.emissive = object.emissive;
+    c.uv_transform = object.uv_transform;
+    c.object = index;
+    std::memcpy(&c.alpha_cutoff, &object.ids.z, sizeof(c.alpha_cutoff));
+    return c;
+}
+
 PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
                              const glm::mat4& world) {
     PipelineKey key;
@@ -98,6 +109,12 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
     } else if (material.data.alpha_mode == scene::AlphaMode::Mask) {
         key.flags |= KEY_ALPHA_MASK;
     }
+    if (material.has_texture && mesh.has_uv) {
+        key.flags |= KEY_TEXTURED;
+    }
+    if (material.data.unlit) {
+        key.flags |= KEY_UNLIT;
+    }
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.
     if (glm::determinant(glm::mat3(world)) < 0.0f) {
         key.flags |= KEY_FRONT_CLOCKWISE;
@@ -107,6 +124,19 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
         key.flags |= KEY_NO_UV;
     }
     return key;
+}
+
+std::uint32_t light_layout(std::span<const GpuLight> lights) {
+    // Bits 0-3: count + 1 (0 is LIGHTS_ANY); 4-19: two bits of type per light; 20: specular.
+    const std::size_t count = std::min(lights.size(), static_cast<std::size_t>(MAX_LIGHTS));
+    std::uint32_t layout = static_cast<std::uint32_t>(count) + 1u;
+    bool specular = false;
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto type = static_cast<std::uint32_t>(lights[i].position.w) & 3u;
+        layout |= type << (4u + 2u * static_cast<std::uint32_t>(i));
+        specular = specular || glm::any(glm::notEqual(glm::vec3(lights[i].specular), glm::vec3(0)));
+    }
+    return specular ? layout | (1u << 20) : layout;
 }
 
 GpuLight to_gpu_light(const scene::Light& light, const glm::mat4& world) {
@@ -136,6 +166,26 @@ std::vector<GpuLight> default_lights(const glm::vec3& lo, const glm::vec3& hi, f
     fill.ambient = glm::vec4(0.02f, 0.02f, 0.02f, 1.0f);
     return {key, fill};
 }
+
+namespace {
+
+// The frame's lights: the scene's Light entities (at most MAX_LIGHTS), else default_lights().
+std::vector<GpuLight> scene_lights(const ecs::World& world, const glm::vec3& lo,
+                                   const glm::vec3& hi, float falloff_k) {
+    std::vector<GpuLight> lights;
+    world.view<const scene::Light, const scene::WorldTransform>().each(
+        [&](const scene::Light& light, const scene::WorldTransform& wt) {
+            if (lights.size() < static_cast<std::size_t>(MAX_LIGHTS)) {
+                lights.push_back(to_gpu_light(light, wt.matrix));
+            }
+        });
+    if (lights.empty()) {
+        lights = default_lights(lo, hi, falloff_k);
+    }
+    return lights;
+}
+
+} // namespace
 
 std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) const {
     const StyleLibrary& styles = m_renderer.styles();
@@ -195,10 +245,13 @@ std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) cons
             }
         }
     }
+    // The layout's types and specular bit do not depend on the bounds default lights scale to.
+    const std::uint32_t lights = light_layout(scene_lights(world, glm::vec3(-1), glm::vec3(1), 1));
     std::vector<PipelineKey> out;
     for (const std::uint8_t targets : layouts) {
         for (PipelineKey k : keys) {
             k.targets = targets;
+            k.lights = lights;
             out.push_back(k);
         }
     }
@@ -256,15 +309,8 @@ void StyleSystem::prepare(ecs::World& world, FrameScene& frame) {
         frame.view = frame_bounds(lo, hi, frame.aspect);
     }
 
-    world.view<const scene::Light, const scene::WorldTransform>().each(
-        [&](const scene::Light& light, const scene::WorldTransform& wt) {
-            if (frame.lights.size() < static_cast<std::size_t>(MAX_LIGHTS)) {
-                frame.lights.push_back(to_gpu_light(light, wt.matrix));
-            }
-        });
-    if (frame.lights.empty()) {
-        frame.lights = default_lights(lo, hi, frame.default_falloff_k);
-    }
+    frame.lights = scene_lights(world, lo, hi, frame.default_falloff_k);
+    const std::uint32_t lights = light_layout(frame.lights);
 
     const auto planes = frustum_planes(frame.view.proj * frame.view.view);
     const bool infinite_far = frame.view.proj[2][2] == -1.0f;
@@ -299,6 +345,7 @@ void StyleSystem::prepare(ecs::World& world, FrameScene& frame) {
             const MaterialInfo& material = renderer.material(r.material);
             DrawItem item;
             item.key = object_key_flags(material, mesh, wt.matrix);
+            item.key.lights = lights;
             item.key.style = id;
             item.key.style_bits = program->key_bits(world, e);
             item.mesh = r.mesh;

@@ -6,7 +6,7 @@ ink_add_test(render_unit_tests
     LABELS unit)
 
 ink_add_test(render_gpu_tests
-    SOURCES gpu_timing_test.cpp hud_test.cpp pass_list_test.cpp
+    SOURCES gpu_timing_test.cpp hud_test.cpp light_layout_test.cpp pass_list_test.cpp
     LIBS ink::render ink::styles ink::tools_common ink::test_support
     LABELS gpu
     TIMEOUT 600)

@@ -52,6 +52,23 @@ struct ObjectData {
 };
 static_assert(sizeof(ObjectData) == 2 * 64 + (5 + STYLE_DATA_VEC4S) * 16);
 
+/// Push constants of a scene-pass draw (frame.glsl DrawConstants): the ObjectData fields every
+/// vertex or fragment reads, for one draw. llvmpipe loads push constants once per draw, whereas
+/// a storage-buffer read gathers per pixel even at an index uniform over the draw.
+struct DrawConstants {
+    glm::mat4 model{1.0f};
+    glm::vec4 base_color{1.0f};
+    glm::vec4 emissive{0.0f}; ///< w = 1 for unlit
+    glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
+    std::uint32_t object = 0; ///< index into the frame's ObjectData array
+    float alpha_cutoff = 0.5f;
+    std::uint32_t pad[2]{};
+};
+static_assert(sizeof(DrawConstants) == 128);
+
+/// The push constants of the draw of `object` (its ObjectData at index `index`).
+DrawConstants draw_constants(const ObjectData& object, std::uint32_t index);
+
 /// ObjectData::ids.y bits.
 inline constexpr std::uint32_t OBJECT_HAS_TEXTURE = 1u << 0;
 inline constexpr std::uint32_t OBJECT_HAS_UV = 1u << 1;

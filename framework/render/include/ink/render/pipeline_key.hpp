@@ -1,7 +1,8 @@
 #pragma once
-// PipelineKey: everything that selects a pipeline, packed into 64 bits and hashed as raw bytes.
-// The framework owns the style id, pass, flags and target layout; the 32 style bits belong to
-// the style (it packs them from an object's parameters and unpacks them in specialize()).
+// PipelineKey: everything that selects a pipeline, packed into 128 bits and hashed as raw bytes.
+// The framework owns the style id, pass, flags, target layout and light layout; the 32 style
+// bits belong to the style (it packs them from an object's parameters and unpacks them in
+// specialize()).
 
 #include <ink/scene/components.hpp>
 
@@ -25,6 +26,8 @@ enum PipelineFlags : std::uint8_t {
     KEY_ALPHA_BLEND = 1u << 2,     ///< blended (drawn after opaque objects)
     KEY_ALPHA_MASK = 1u << 3,      ///< alpha tested against the material's cutoff
     KEY_NO_UV = 1u << 4,           ///< the mesh has no texture coordinates (vertex layout bit)
+    KEY_TEXTURED = 1u << 5,        ///< a base colour texture is sampled (material + UVs)
+    KEY_UNLIT = 1u << 6,           ///< KHR_materials_unlit: the base colour, no lighting
 };
 
 /// PipelineKey::targets bits: the scene targets a pipeline writes besides colour and depth.
@@ -34,31 +37,39 @@ enum TargetBits : std::uint8_t {
     TARGET_ID = 1u << 1,     ///< ObjectData index + 1, 0 = background (R32_UINT)
 };
 
+/// PipelineKey::lights for pipelines that draw any set of lights (a loop over the frame's light
+/// count): the fallback when a frame's light layout was not prewarmed.
+inline constexpr std::uint32_t LIGHTS_ANY = 0;
+
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.
 struct PipelineKey {
-    scene::StyleId style = 0;     ///< registered style (render::StyleLibrary)
-    std::uint8_t pass = 0;        ///< PassKind
-    std::uint8_t flags = 0;       ///< PipelineFlags
-    std::uint8_t targets = 0;     ///< TargetBits
-    std::uint32_t style_bits = 0; ///< owned by the style: its variant (shades, bands, modes)
+    scene::StyleId style = 0;          ///< registered style (render::StyleLibrary)
+    std::uint8_t pass = 0;             ///< PassKind
+    std::uint8_t flags = 0;            ///< PipelineFlags
+    std::uint8_t targets = 0;          ///< TargetBits
+    std::uint32_t style_bits = 0;      ///< owned by the style: its variant (shades, bands, modes)
+    std::uint32_t lights = LIGHTS_ANY; ///< the frame's light layout (light_layout())
+    std::uint32_t reserved = 0;        ///< zero (keeps the key free of padding)
 
+    /// The first 64 bits: style, pass, flags, targets and style bits.
     [[nodiscard]] std::uint64_t bits() const {
         std::uint64_t v;
         std::memcpy(&v, this, sizeof(v));
         return v;
     }
     friend bool operator==(const PipelineKey& a, const PipelineKey& b) {
-        return a.bits() == b.bits();
+        return a.bits() == b.bits() && a.lights == b.lights && a.reserved == b.reserved;
     }
 };
-static_assert(sizeof(PipelineKey) == 8);
+static_assert(sizeof(PipelineKey) == 16);
 static_assert(std::is_trivially_copyable_v<PipelineKey>);
 static_assert(std::has_unique_object_representations_v<PipelineKey>);
 
 /// Hash functor for unordered containers.
 struct PipelineKeyHash {
     std::size_t operator()(const PipelineKey& k) const {
-        return std::hash<std::uint64_t>{}(k.bits());
+        return std::hash<std::uint64_t>{}(k.bits() ^
+                                          (std::uint64_t{k.lights} * 0x9E3779B97F4A7C15ull));
     }
 };
 

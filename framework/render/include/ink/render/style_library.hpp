@@ -82,6 +82,9 @@ class StyleLibrary {
     [[nodiscard]] PipelineKey near_fallback(PipelineKey key) const;
     /// The default style's key with the same pass, flags and targets.
     [[nodiscard]] PipelineKey default_fallback(PipelineKey key) const;
+    /// The same key for any lights (LIGHTS_ANY): drawn when the frame's light layout changed
+    /// since the prewarm. prewarm() always creates the default style's one.
+    [[nodiscard]] static PipelineKey any_lights_fallback(PipelineKey key);
 
   private:
     std::vector<std::unique_ptr<StyleProgram>> m_programs;

@@ -133,10 +133,19 @@ inline constexpr std::uint32_t SPEC_ALPHA_MASK = 10;
 inline constexpr std::uint32_t SPEC_WRITE_NORMAL = 11;
 /// Specialisation constant id of surface.glsl's WRITE_ID (the object-id target is written).
 inline constexpr std::uint32_t SPEC_WRITE_ID = 12;
+/// Specialisation constant id of surface.glsl's TEXTURED (the base colour texture is sampled).
+inline constexpr std::uint32_t SPEC_TEXTURED = 13;
+/// Specialisation constant ids of lighting.glsl's LIGHT_COUNT (-1: the frame's count, a loop),
+/// LIGHT_TYPES (two bits per light) and LIGHT_SPECULAR (some light has a specular colour).
+inline constexpr std::uint32_t SPEC_LIGHT_COUNT = 14;
+inline constexpr std::uint32_t SPEC_LIGHT_TYPES = 15;
+inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
+/// Specialisation constant id of surface.glsl's UNLIT (KHR_materials_unlit material).
+inline constexpr std::uint32_t SPEC_UNLIT = 17;
 
 /// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
-/// depth, the targets the key's target bits name, the alpha-mask and target-write constants);
-/// styles then set their shaders and constants.
+/// depth, the targets the key's target bits name, the alpha-mask, texture, target-write and
+/// light-layout constants); styles then set their shaders and constants.
 gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets);
 
 } // namespace ink::render

@@ -10,6 +10,7 @@
 #include <ink/render/pipeline_key.hpp>
 #include <ink/scene/components.hpp>
 
+#include <span>
 #include <vector>
 
 namespace ink::render {
@@ -19,9 +20,15 @@ struct MaterialInfo;
 struct MeshInfo;
 
 /// The pipeline flags of an object: double-sided, blended or alpha-tested material, mirrored
-/// world matrix, a mesh without UVs. Style, bits, pass and targets are the caller's to set.
+/// world matrix, a sampled texture. Style, bits, pass, targets and lights are the caller's to set.
 PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
                              const glm::mat4& world);
+
+/// The light layout of a frame's lights (PipelineKey::lights): their count, each one's type and
+/// whether any has a specular colour. Pipelines are specialised on it, so a shader loops over a
+/// known number of lights of known types (a loop over a runtime count costs llvmpipe a gather
+/// per light field and both sides of every type branch). Never LIGHTS_ANY.
+std::uint32_t light_layout(std::span<const GpuLight> lights);
 
 /// The render_prepare system. Holds the renderer it resolves meshes, materials and pipelines
 /// with; register it with `schedule.add_system(Stage::RenderPrepare, "style_system",
@@ -36,7 +43,7 @@ class StyleSystem {
     void prepare(ecs::World& world, FrameScene& frame);
     /// Every key a scene load prewarms: each renderable under every registered style (so a style
     /// switched at run time never compiles in the frame), each style's prewarm_bits(), in every
-    /// target layout the renderer may plan.
+    /// target layout the renderer may plan, for the scene's light layout.
     [[nodiscard]] std::vector<PipelineKey> prewarm_keys(const ecs::World& world) const;
 
   private:

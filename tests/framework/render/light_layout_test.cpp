@@ -1,0 +1,139 @@
+// Pipelines specialised on the frame's light layout (issue 18): the layout's bits, the constants
+// scene_pipeline_base derives from a key, the push constants of a draw; and on lavapipe with
+// validation, a specialised pipeline draws the same image as the generic LIGHTS_ANY loop, which
+// a frozen library falls back to when the lights change after the prewarm.
+#include "render_fixture.hpp"
+
+#include <ink/render/style_program.hpp>
+#include <ink/render/style_system.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+namespace {
+
+using namespace ink;
+
+render::GpuLight light_of(int type, glm::vec3 specular) {
+    render::GpuLight l;
+    l.position = {1.0f, 2.0f, 3.0f, static_cast<float>(type)};
+    l.direction = {0.0f, -1.0f, 0.0f, 0.8f};
+    l.diffuse = {0.8f, 0.8f, 0.8f, 100.0f};
+    l.specular = {specular, 0.0f};
+    l.ambient = {0.05f, 0.05f, 0.05f, 0.9f};
+    return l;
+}
+
+std::optional<std::uint32_t> constant(const gpu::PipelineDesc& d, std::uint32_t id) {
+    for (const auto& c : d.spec_constants) {
+        if (c.id == id) {
+            return c.value;
+        }
+    }
+    return std::nullopt;
+}
+
+TEST(LightLayout, PacksCountTypesAndSpecular) {
+    const render::GpuLight sun = light_of(0, glm::vec3(0.0f));
+    EXPECT_EQ(render::light_layout(std::span(&sun, 1)), 2u) << "count 1 + 1, directional, no spec";
+    const std::vector<render::GpuLight> mixed = {light_of(1, glm::vec3(0.0f)),
+                                                 light_of(2, glm::vec3(0.0f)),
+                                                 light_of(0, glm::vec3(0.0f, 0.3f, 0.0f))};
+    const std::uint32_t layout = render::light_layout(mixed);
+    EXPECT_EQ(layout & 0xfu, 4u);
+    EXPECT_EQ((layout >> 4) & 0xffffu, 1u | (2u << 2) | (0u << 4));
+    EXPECT_EQ((layout >> 20) & 1u, 1u) << "one light has a specular colour";
+    EXPECT_NE(render::light_layout({}), render::LIGHTS_ANY) << "no lights: count 0, not 'any'";
+    const std::vector<render::GpuLight> many(12, light_of(1, glm::vec3(0.0f)));
+    EXPECT_EQ(render::light_layout(many) & 0xfu, static_cast<std::uint32_t>(render::MAX_LIGHTS) + 1)
+        << "at most MAX_LIGHTS, as the frame uploads";
+}
+
+TEST(LightLayout, KeysBecomeSpecialisationConstants) {
+    render::PipelineKey key;
+    gpu::PipelineDesc any = render::scene_pipeline_base(key, {});
+    EXPECT_FALSE(constant(any, render::SPEC_LIGHT_COUNT)) << "LIGHTS_ANY: the loop";
+    EXPECT_FALSE(constant(any, render::SPEC_TEXTURED));
+    EXPECT_FALSE(constant(any, render::SPEC_UNLIT));
+    const std::vector<render::GpuLight> lights = {light_of(2, glm::vec3(0.0f)),
+                                                  light_of(1, glm::vec3(0.0f))};
+    key.lights = render::light_layout(lights);
+    key.flags = render::KEY_TEXTURED | render::KEY_UNLIT;
+    const gpu::PipelineDesc d = render::scene_pipeline_base(key, {});
+    EXPECT_EQ(constant(d, render::SPEC_LIGHT_COUNT), 2u);
+    EXPECT_EQ(constant(d, render::SPEC_LIGHT_TYPES), 2u | (1u << 2));
+    EXPECT_EQ(constant(d, render::SPEC_LIGHT_SPECULAR), 0u);
+    EXPECT_EQ(constant(d, render::SPEC_TEXTURED), 1u);
+    EXPECT_EQ(constant(d, render::SPEC_UNLIT), 1u);
+
+    render::PipelineKey other = key;
+    other.lights = render::LIGHTS_ANY;
+    EXPECT_FALSE(other == key) << "keys differ by their light layout";
+    EXPECT_NE(render::PipelineKeyHash{}(other), render::PipelineKeyHash{}(key));
+    EXPECT_EQ(render::StyleLibrary::any_lights_fallback(key), other);
+}
+
+TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
+    render::ObjectData o;
+    o.model[3] = glm::vec4(1.0f, 2.0f, 3.0f, 1.0f);
+    o.base_color = {0.1f, 0.2f, 0.3f, 0.4f};
+    o.emissive = {0.5f, 0.0f, 0.0f, 1.0f};
+    o.uv_transform = {0.25f, 0.5f, 2.0f, 3.0f};
+    const float cutoff = 0.3f;
+    std::memcpy(&o.ids.z, &cutoff, sizeof(cutoff));
+    const render::DrawConstants c = render::draw_constants(o, 7);
+    EXPECT_EQ(c.model, o.model);
+    EXPECT_EQ(c.base_color, o.base_color);
+    EXPECT_EQ(c.emissive, o.emissive);
+    EXPECT_EQ(c.uv_transform, o.uv_transform);
+    EXPECT_EQ(c.object, 7u);
+    EXPECT_EQ(c.alpha_cutoff, cutoff);
+}
+
+class LightLayoutGpu : public test::RenderTest {};
+
+// Three lights of three types with specular: the specialised pipeline and the LIGHTS_ANY loop
+// (drawn by a frozen library once a fourth, black light changes the layout) give the same
+// image, and the loop really ran (a fallback was counted).
+TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
+    gpu::OffscreenPresenter presenter(device(), {160, 90});
+    render::GpuLight spot = light_of(2, glm::vec3(0.4f));
+    spot.position = {0.0f, 3.0f, 2.0f, 2.0f};
+    spot.direction = {0.0f, -0.8f, -0.6f, 0.7f};
+    render::GpuLight sun = light_of(0, glm::vec3(0.0f));
+    sun.direction = {0.3f, -0.5f, -0.8f, 0.0f};
+    m_frame.lights = {m_light, spot, sun};
+    render::PipelineKey key = m_frame.draws.items[0].key;
+    key.lights = render::light_layout(m_frame.lights);
+    m_frame.draws.items[0].key = key;
+    m_styles.unfreeze();
+    ASSERT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
+    m_styles.freeze();
+    const auto special = frame(presenter, nullptr, true);
+    ASSERT_TRUE(special);
+    EXPECT_EQ(m_styles.fallbacks(), 0u);
+
+    render::GpuLight black = light_of(1, glm::vec3(0.0f));
+    black.diffuse = glm::vec4(0.0f, 0.0f, 0.0f, 100.0f);
+    black.ambient = glm::vec4(0.0f);
+    m_frame.lights.push_back(black);
+    m_frame.draws.items[0].key.lights = render::light_layout(m_frame.lights);
+    const auto generic = frame(presenter, nullptr, true);
+    ASSERT_TRUE(generic);
+    EXPECT_GT(m_styles.fallbacks(), 0u) << "the new layout was not prewarmed: the loop drew";
+
+    ASSERT_EQ(special->bytes.size(), generic->bytes.size());
+    int worst = 0;
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < special->bytes.size(); ++i) {
+        worst = std::max(worst, std::abs(int(special->bytes[i]) - int(generic->bytes[i])));
+        lit += special->bytes[i] > 40 ? 1 : 0;
+    }
+    EXPECT_LE(worst, 1) << "the same lighting, unrolled or looped";
+    EXPECT_GT(lit, 1000u) << "the torus is drawn and lit";
+}
+
+} // namespace
