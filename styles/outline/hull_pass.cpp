@@ -44,6 +44,7 @@ Result<gpu::PipelineId> HullPass::pipeline(gpu::Device& device, const render::St
     // front faces culled, so only the pushed-out back faces show, around the object.
     gpu::PipelineDesc d = render::scene_pipeline_base(key, styles.targets());
     d.name = "outline hull";
+    d.vertex_layout = gpu::VertexLayout::Mesh; // the hull reads the outline normals
     d.vertex_shader = "hull.vert.spv";
     d.fragment_shader = "hull.frag.spv";
     d.cull = gpu::CullMode::Front;

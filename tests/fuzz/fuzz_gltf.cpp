@@ -1,13 +1,16 @@
 // libFuzzer target over everything a glTF file goes through before the GPU: the GLB container,
-// the JSON pre-pass, tinygltf, Inkwell's validation, mesh/material/node building and the import
-// into the ECS. Built by scripts/fuzz (clang, ASan + UBSan); seeded from ../shared/corpus.
+// the JSON pre-pass, tinygltf, Inkwell's validation, mesh/material/node building, the nodes'
+// extras.inkwell looks (the one style parser, with the built-in styles) and the import into the
+// ECS. Built by scripts/fuzz (clang, ASan + UBSan); seeded from ../shared/corpus.
 // docs/fuzzing.md.
+#include <ink/app/level.hpp>
 #include <ink/assets/gltf_loader.hpp>
 #include <ink/assets/scene_import.hpp>
 #include <ink/core/log.hpp>
 #include <ink/ecs/world.hpp>
 #include <ink/scene/hierarchy.hpp>
 #include <ink/scene/transform_system.hpp>
+#include <ink/styles/builtin.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +34,18 @@ const fs::path& input_path() {
         return dir / "input.gltf";
     }();
     return path;
+}
+
+// The built-in styles, registered once: the parser of nodes' extras.inkwell reads them.
+const ink::render::StyleLibrary& styles() {
+    static const ink::render::StyleLibrary* library = [] {
+        auto* l = new ink::render::StyleLibrary();
+        if (!ink::styles::add_builtin_styles(*l).ok()) {
+            __builtin_trap();
+        }
+        return l;
+    }();
+    return *library;
 }
 
 } // namespace
@@ -67,6 +82,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             __builtin_trap();
         }
         return 0;
+    }
+    // Looks from extras: a refusal is an error value, never a crash; both policies for styles
+    // no plugin registered.
+    for (const auto unknown : {ink::app::UnknownStyle::Refuse, ink::app::UnknownStyle::Plain}) {
+        std::vector<std::string> warnings;
+        (void)ink::app::parse_node_looks(styles(), *model, "fuzz.gltf", warnings, unknown);
     }
     std::vector<ink::MeshHandle> meshes;
     for (std::uint32_t i = 0; i < model->meshes.size(); ++i) {

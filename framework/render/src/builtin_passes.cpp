@@ -102,7 +102,7 @@ Result<void> CompositePass::record(PassContext& ctx) {
     return {};
 }
 
-Result<void> HudPass::record(PassContext& ctx) {
+Result<void> HudOverlayPass::record(PassContext& ctx) {
     gpu::PassDesc pass;
     pass.name = "hud";
     pass.colors[0] = {ctx.output, gpu::LoadOp::Load};

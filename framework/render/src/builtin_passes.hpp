@@ -41,7 +41,7 @@ class CompositePass final : public RenderPass {
 };
 
 /// The overlay (HUD) over the output; runs only when an overlay is set.
-class HudPass final : public RenderPass {
+class HudOverlayPass final : public RenderPass {
   public:
     [[nodiscard]] std::string_view name() const override { return "hud"; }
     [[nodiscard]] TargetSet reads() const override { return target_bit(Target::Output); }

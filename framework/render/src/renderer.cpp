@@ -57,7 +57,7 @@ Renderer::Renderer(gpu::Device& device, StyleLibrary& styles) : m_device(device)
     auto composite = std::make_unique<CompositePass>();
     m_composite_pass = composite.get();
     m_passes.push_back(std::move(composite));
-    auto hud = std::make_unique<HudPass>();
+    auto hud = std::make_unique<HudOverlayPass>();
     m_hud_pass = hud.get();
     m_passes.push_back(std::move(hud));
     m_pass_timestamps.assign(m_passes.size(), UINT32_MAX);

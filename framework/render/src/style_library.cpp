@@ -59,7 +59,7 @@ void* StyleValue::slot(const Ops& ops) {
 
 gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets) {
     gpu::PipelineDesc d;
-    d.vertex_layout = gpu::VertexLayout::Mesh;
+    d.vertex_layout = gpu::VertexLayout::MeshSurface;
     d.vertex_shader = "mesh.vert.spv";
     d.cull = (key.flags & KEY_DOUBLE_SIDED) != 0 ? gpu::CullMode::None : gpu::CullMode::Back;
     d.front_face = (key.flags & KEY_FRONT_CLOCKWISE) != 0 ? gpu::FrontFace::Clockwise

@@ -4,7 +4,8 @@ ink_add_test(app_tests
     LABELS gpu
     TIMEOUT 300)
 
-# Long-run memory: label `soak` (ctest -L soak); 20,000 cheap frames, about a minute on lavapipe.
+# Long-run memory: label `soak` (ctest -L soak); 20,000 frames of the demo level at 64 x 64,
+# about two minutes on lavapipe.
 ink_add_test(app_soak_tests
     SOURCES soak_test.cpp
     LIBS ink::app ink::styles ink::gpu

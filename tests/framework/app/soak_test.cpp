@@ -3,7 +3,8 @@
 // memory nor the live Vulkan objects may grow once warmed up. See docs/perf.md ("Soak").
 // Validation stays off: the layer's own bookkeeping is not the engine's memory.
 //   INK_SOAK_FRAMES=N    frames (default 20000)
-//   INK_SOAK_SCENE=FILE  level or glTF ("demo": the demo level; default the cheap style-mix scene)
+//   INK_SOAK_SCENE=FILE  level or glTF (default the demo level; "style-mix": the cheap style-mix
+//                        scene, about 8x faster)
 #include <ink/app/app.hpp>
 #include <ink/app/level.hpp>
 #include <ink/gpu/vulkan/context.hpp>
@@ -50,10 +51,13 @@ std::uint32_t soak_frames() {
 
 std::filesystem::path soak_scene() {
     const char* env = std::getenv("INK_SOAK_SCENE");
-    if (env == nullptr || *env == '\0') {
+    if (env == nullptr || *env == '\0' || std::string(env) == "demo") {
+        return app::default_level_path();
+    }
+    if (std::string(env) == "style-mix") {
         return std::filesystem::path(INK_SOURCE_DIR) / "assets/scenes/style-mix.gltf";
     }
-    return std::string(env) == "demo" ? app::default_level_path() : std::filesystem::path(env);
+    return env;
 }
 
 TEST(Soak, MemoryAndLiveObjectsStayFlat) {

@@ -93,47 +93,83 @@ TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
     EXPECT_EQ(c.alpha_cutoff, cutoff);
 }
 
-class LightLayoutGpu : public test::RenderTest {};
+class LightLayoutGpu : public test::RenderTest {
+  protected:
+    // Draws the torus lit by `lights` with the pipeline specialised on their layout, then with
+    // the LIGHTS_ANY loop (a frozen library falls back to it once a black point light changes
+    // the layout), and expects the same image; the loop really ran (a fallback was counted).
+    void expect_specialised_matches_loop(std::vector<render::GpuLight> lights) {
+        gpu::OffscreenPresenter presenter(device(), {160, 90});
+        m_frame.lights = std::move(lights);
+        render::PipelineKey key = m_frame.draws.items[0].key;
+        key.lights = render::light_layout(m_frame.lights);
+        m_frame.draws.items[0].key = key;
+        m_styles.unfreeze();
+        ASSERT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
+        m_styles.freeze();
+        const std::uint64_t fallbacks = m_styles.fallbacks();
+        const auto special = frame(presenter, nullptr, true);
+        ASSERT_TRUE(special);
+        EXPECT_EQ(m_styles.fallbacks(), fallbacks);
 
-// Three lights of three types with specular: the specialised pipeline and the LIGHTS_ANY loop
-// (drawn by a frozen library once a fourth, black light changes the layout) give the same
-// image, and the loop really ran (a fallback was counted).
-TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
-    gpu::OffscreenPresenter presenter(device(), {160, 90});
-    render::GpuLight spot = light_of(2, glm::vec3(0.4f));
-    spot.position = {0.0f, 3.0f, 2.0f, 2.0f};
-    spot.direction = {0.0f, -0.8f, -0.6f, 0.7f};
-    render::GpuLight sun = light_of(0, glm::vec3(0.0f));
-    sun.direction = {0.3f, -0.5f, -0.8f, 0.0f};
-    m_frame.lights = {m_light, spot, sun};
-    render::PipelineKey key = m_frame.draws.items[0].key;
-    key.lights = render::light_layout(m_frame.lights);
-    m_frame.draws.items[0].key = key;
-    m_styles.unfreeze();
-    ASSERT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
-    m_styles.freeze();
-    const auto special = frame(presenter, nullptr, true);
-    ASSERT_TRUE(special);
-    EXPECT_EQ(m_styles.fallbacks(), 0u);
+        render::GpuLight black = light_of(1, glm::vec3(0.0f));
+        black.diffuse = glm::vec4(0.0f, 0.0f, 0.0f, 100.0f);
+        black.ambient = glm::vec4(0.0f);
+        m_frame.lights.push_back(black);
+        m_frame.draws.items[0].key.lights = render::light_layout(m_frame.lights);
+        const auto generic = frame(presenter, nullptr, true);
+        ASSERT_TRUE(generic);
+        EXPECT_GT(m_styles.fallbacks(), fallbacks)
+            << "the new layout was not prewarmed: the loop drew";
 
-    render::GpuLight black = light_of(1, glm::vec3(0.0f));
-    black.diffuse = glm::vec4(0.0f, 0.0f, 0.0f, 100.0f);
-    black.ambient = glm::vec4(0.0f);
-    m_frame.lights.push_back(black);
-    m_frame.draws.items[0].key.lights = render::light_layout(m_frame.lights);
-    const auto generic = frame(presenter, nullptr, true);
-    ASSERT_TRUE(generic);
-    EXPECT_GT(m_styles.fallbacks(), 0u) << "the new layout was not prewarmed: the loop drew";
-
-    ASSERT_EQ(special->bytes.size(), generic->bytes.size());
-    int worst = 0;
-    std::size_t lit = 0;
-    for (std::size_t i = 0; i < special->bytes.size(); ++i) {
-        worst = std::max(worst, std::abs(int(special->bytes[i]) - int(generic->bytes[i])));
-        lit += special->bytes[i] > 40 ? 1 : 0;
+        ASSERT_EQ(special->bytes.size(), generic->bytes.size());
+        int worst = 0;
+        std::size_t lit = 0;
+        for (std::size_t i = 0; i < special->bytes.size(); ++i) {
+            worst = std::max(worst, std::abs(int(special->bytes[i]) - int(generic->bytes[i])));
+            lit += special->bytes[i] > 40 ? 1 : 0;
+        }
+        EXPECT_LE(worst, 1) << "the same lighting, unrolled or looped";
+        EXPECT_GT(lit, 1000u) << "the torus is drawn and lit";
     }
-    EXPECT_LE(worst, 1) << "the same lighting, unrolled or looped";
-    EXPECT_GT(lit, 1000u) << "the torus is drawn and lit";
+
+    render::GpuLight spot() const {
+        render::GpuLight l = light_of(2, glm::vec3(0.4f));
+        l.position = {0.0f, 3.0f, 2.0f, 2.0f};
+        l.direction = {0.0f, -0.8f, -0.6f, 0.7f};
+        return l;
+    }
+
+    render::GpuLight sun(glm::vec3 specular) const {
+        render::GpuLight l = light_of(0, specular);
+        l.direction = {0.3f, -0.5f, -0.8f, 0.0f};
+        return l;
+    }
+};
+
+// Three lights of three types with specular: more light data than the vertex shader forwards
+// (forward.glsl), so the specialised pipeline reads the frame's uniforms per pixel.
+TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
+    expect_specialised_matches_loop({m_light, spot(), sun(glm::vec3(0.0f))});
+}
+
+// Layouts whose data the vertex shader forwards as flat varyings (at most 8 vec4s: two shared,
+// then 2, 3 or 4 per directional, point or spot light, plus one with specular).
+TEST_F(LightLayoutGpu, ForwardedSpotWithSpecularDrawsWhatTheLoopDraws) {
+    expect_specialised_matches_loop({spot()});
+}
+
+TEST_F(LightLayoutGpu, ForwardedPointAndSunDrawWhatTheLoopDraws) {
+    render::GpuLight point = light_of(1, glm::vec3(0.0f));
+    point.specular.w = 6.0f; // a range that cuts part of the torus off
+    expect_specialised_matches_loop({point, sun(glm::vec3(0.0f))});
+}
+
+TEST_F(LightLayoutGpu, ForwardedTwoSunsWithSpecularDrawWhatTheLoopDraws) {
+    render::GpuLight low = sun(glm::vec3(0.5f, 0.4f, 0.3f));
+    low.direction = {-0.6f, -0.2f, -0.7f, 0.0f};
+    low.ambient = {0.1f, 0.0f, 0.05f, 0.0f};
+    expect_specialised_matches_loop({sun(glm::vec3(0.3f)), low});
 }
 
 } // namespace

@@ -15,7 +15,10 @@ namespace ink::gpu {
 enum class VertexLayout : std::uint8_t {
     None, ///< no vertex buffer (full-screen triangle generated in the shader)
     Mesh, ///< ink::scene::Vertex: position, normal, outline normal, uv (44 bytes)
-    Hud,  ///< 2D position, uv, RGBA8 colour (20 bytes, Dear ImGui's ImDrawVert)
+    /// ink::scene::Vertex without the outline normal (locations 0, 1, 3): the scene styles'
+    /// mesh.vert, so lavapipe fetches no attribute the shader drops.
+    MeshSurface,
+    Hud, ///< 2D position, uv, RGBA8 colour (20 bytes, Dear ImGui's ImDrawVert)
 };
 
 /// Face culling.

@@ -47,7 +47,7 @@ struct MaterialInfo {
 using OverlayFn = std::function<void(gpu::CommandList&, gpu::Extent, gpu::Format)>;
 
 class ScenePass;
-class HudPass;
+class HudOverlayPass;
 
 /// Frame textures a renderer binds for every draw of scene objects (set 0, bindings
 /// FRAME_TEXTURE_BINDING and the next).
@@ -154,7 +154,7 @@ class Renderer {
     RenderPass* m_composite_pass = nullptr;
     gpu::Format m_output_format = gpu::Format::Undefined; ///< from prepare(): direct output
     SceneTargetImages m_frame_targets;                    ///< what the last frame drew into
-    HudPass* m_hud_pass = nullptr;
+    HudOverlayPass* m_hud_pass = nullptr;
     std::vector<std::uint32_t> m_pass_timestamps;
     struct FrameTexture {
         gpu::ImageId image;
