@@ -90,11 +90,56 @@ ecs::Entity place_camera(app::App& app, const std::vector<ecs::Entity>& renderab
     return e;
 }
 
-// One measured segment per round: a style under an outline.
+// One measured segment per round: a style under an outline, or the scene as authored.
 struct Segment {
     scene::StyleId style = 0;
     std::optional<scene::Outline> outline;
+    bool authored = false; ///< LEVEL_SEGMENT: each object's own style and outline
 };
+
+// Each renderable's style and outline as the scene made them (LEVEL_SEGMENT restores them).
+struct Authored {
+    std::vector<std::optional<scene::Style>> styles;
+    std::vector<std::optional<scene::Outline>> outlines;
+};
+
+Authored record_authored(const ecs::World& world, const std::vector<ecs::Entity>& renderables) {
+    Authored a;
+    for (const ecs::Entity e : renderables) {
+        const auto* style = world.try_get<scene::Style>(e);
+        const auto* outline = world.try_get<scene::Outline>(e);
+        a.styles.push_back(style != nullptr ? std::optional(*style) : std::nullopt);
+        a.outlines.push_back(outline != nullptr ? std::optional(*outline) : std::nullopt);
+    }
+    return a;
+}
+
+void restore_authored(ecs::World& world, const std::vector<ecs::Entity>& renderables,
+                      const Authored& a) {
+    for (std::size_t i = 0; i < renderables.size(); ++i) {
+        const ecs::Entity e = renderables[i];
+        if (a.styles[i]) {
+            world.emplace_or_replace<scene::Style>(e, *a.styles[i]);
+        } else {
+            world.remove<scene::Style>(e);
+        }
+        if (a.outlines[i]) {
+            world.emplace_or_replace<scene::Outline>(e, *a.outlines[i]);
+        } else {
+            world.remove<scene::Outline>(e);
+        }
+    }
+}
+
+void apply_segment(ecs::World& world, const std::vector<ecs::Entity>& renderables,
+                   const Segment& segment, const Authored& authored) {
+    if (segment.authored) {
+        restore_authored(world, renderables, authored);
+        return;
+    }
+    apply_style(world, renderables, segment.style);
+    styles::set_outlines(world, segment.outline);
+}
 
 std::int64_t median_of(const std::vector<FrameRecord>& frames, std::size_t first) {
     std::vector<std::int64_t> v;
@@ -184,6 +229,13 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     // Each style under each outline, in that order within a round.
     std::vector<Segment> segments;
     for (const std::string& name : styles) {
+        if (name == LEVEL_SEGMENT) {
+            Segment segment;
+            segment.authored = true;
+            segments.push_back(segment);
+            result.styles.push_back(name);
+            continue;
+        }
         const auto id = app.styles().id_named(name);
         if (!id) {
             return error(ErrorKind::InvalidInput,
@@ -211,6 +263,11 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const bool gltf = ext == ".gltf" || ext == ".glb";
+    const bool scene_camera = opt.camera == "scene";
+    if (scene_camera && !opt.walk.empty() && opt.walk != "orbit") {
+        return error(ErrorKind::InvalidInput,
+                     "--camera scene keeps the scene's camera still: it takes no --walk");
+    }
     if (!gltf && !opt.walk.empty() && opt.walk != "orbit") {
         return error(ErrorKind::InvalidInput,
                      "--walk " + opt.walk + ": walks need a glTF level with a spawn point");
@@ -224,7 +281,7 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
         if (!model) {
             return model.error();
         }
-        if (opt.walk != "orbit") {
+        if (opt.walk != "orbit" && !scene_camera) {
             walk_file =
                 opt.walk.empty() ? walk_beside(scene_path) : std::filesystem::path(opt.walk);
         }
@@ -254,14 +311,19 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     // The orbit moves the camera's own Transform in world space, so it takes the scene's camera
     // only when that has no parent (level files); a glTF camera inside the node tree is switched
     // off and the capture places its own. A walk always has its own (the player's eye).
+    // --camera scene keeps the first active camera wherever it is in the tree, and never moves it.
     std::optional<ecs::Entity> camera;
     world.view<scene::Camera>().each([&](ecs::Entity e, scene::Camera& c) {
-        if (!camera && walk.empty() && c.active && !world.has<scene::Parent>(e)) {
+        if (!camera && walk.empty() && c.active && (scene_camera || !world.has<scene::Parent>(e))) {
             camera = e;
         } else {
             c.active = false;
         }
     });
+    if (scene_camera && !camera) {
+        return error(ErrorKind::InvalidInput,
+                     "--camera scene: " + scene_path.string() + " has no active camera");
+    }
     if (!walk.empty()) {
         scene::Camera eye;
         eye.yfov = glm::radians(game::PLAYER_FOV_DEG);
@@ -277,12 +339,15 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
     // The camera moves and the scene time is pinned from the path frame alone, so frame i looks
     // the same for every style, round and run (styles may animate with time).
     app.schedule().add_system(ecs::Stage::Update, "capture_path", [&state](ecs::World& w) {
-        w.patch<scene::Transform>(state.camera) = camera_transform(state.path, state.frame);
+        if (!state.path.still) {
+            w.patch<scene::Transform>(state.camera) = camera_transform(state.path, state.frame);
+        }
         w.resource<app::Time>().elapsed_seconds = static_cast<double>(state.frame) / 60.0;
     });
     world.set_resource<styles::EdgeSettings>(edges);
-    apply_style(world, renderables, segments.front().style);
-    INK_TRY(app.prepare());
+    const Authored authored = record_authored(world, renderables);
+    apply_segment(world, renderables, segments.front(), authored);
+    INK_TRY(app.prepare()); // prewarms every registered style for every object
 
     if (!walk.empty()) {
         state.camera = *camera;
@@ -290,6 +355,10 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
         state.path = make_walk(std::move(walk), static_cast<std::uint32_t>(opt.frames), opt.seed);
         state.path.walk_seconds = seconds;
         state.path.walk_file = walk_file.string();
+    } else if (scene_camera) {
+        state.camera = *camera;
+        state.path.period = static_cast<std::uint32_t>(opt.frames);
+        state.path.still = true;
     } else {
         glm::vec3 eye(0.0f);
         glm::vec3 target(0.0f);
@@ -371,8 +440,7 @@ Result<CaptureResult> run_capture(const Options& opt, const std::vector<std::str
 
     for (std::uint32_t r = 0; r < rounds; ++r) {
         for (std::uint32_t s = 0; s < segments.size(); ++s) {
-            apply_style(world, renderables, segments[s].style);
-            styles::set_outlines(world, segments[s].outline);
+            apply_segment(world, renderables, segments[s], authored);
             ps.style = result.styles[s];
             ps.round = r;
             ps.phase = "warm-up";

@@ -22,6 +22,10 @@ namespace ink::capture {
 /// walk, assets/levels/courtyard.walk).
 std::filesystem::path default_scene();
 
+/// The segment name that keeps the scene's own styles and outlines (each object as its level or
+/// glTF extras made it) instead of drawing every object in one style; --outline does not apply.
+inline constexpr const char* LEVEL_SEGMENT = "level";
+
 /// Adds the styles (and passes) a capture measures to its App, before the scene loads.
 using Plugins = std::function<void(app::App&)>;
 

@@ -15,8 +15,11 @@ namespace ink::capture {
 
 /// The command line, parsed.
 struct Options {
-    std::string scene;          ///< level file; "" = default_scene()
-    std::string walk;           ///< walk script; "" = <level>.walk beside it, "orbit" = none
+    std::string scene; ///< level file; "" = default_scene()
+    std::string walk;  ///< walk script; "" = <level>.walk beside it, "orbit" = none
+    /// "orbit": the capture moves its own camera (the walk, or the orbit); "scene": the scene's
+    /// own active camera, still (an authored view, e.g. the floor's framing from a scene file).
+    std::string camera = "orbit";
     std::string styles = "all"; ///< "all" or a comma-separated list of style names
     int frames = 60;            ///< measured frames per style and round
     int warmup = 10;            ///< unrecorded frames before each measured segment
@@ -64,6 +67,7 @@ struct CameraPath {
     std::uint32_t walk_offset = 0; ///< steps the seed moves frame 0 along the walk
     double walk_seconds = 0.0;     ///< simulated length of the walk
     std::string walk_file;         ///< the walk script
+    bool still = false;            ///< --camera scene: the scene's camera, never moved
 };
 
 /// Facts about the device the capture ran on.

@@ -64,9 +64,11 @@ ink::Result<std::vector<std::string>> parse_styles(const std::string& list) {
             return ink::error(ink::ErrorKind::InvalidInput,
                               "--styles " + list + ": empty style name");
         }
-        if (std::find(known.begin(), known.end(), name) == known.end()) {
+        if (name != ink::capture::LEVEL_SEGMENT &&
+            std::find(known.begin(), known.end(), name) == known.end()) {
             return ink::error(ink::ErrorKind::InvalidInput, "--styles: unknown style '" + name +
-                                                                "' (all|" + join(known, "|") + ")");
+                                                                "' (all|level|" + join(known, "|") +
+                                                                ")");
         }
         if (std::find(out.begin(), out.end(), name) != out.end()) {
             return ink::error(ink::ErrorKind::InvalidInput,
@@ -172,8 +174,16 @@ int main(int argc, char** argv) {
     app.add_option("--walk", opt.walk,
                    "camera path: an input script walked through a glTF level from its spawn "
                    "point (default: <level>.walk beside the level when there is one), or 'orbit'");
+    app.add_option("--camera", opt.camera,
+                   "orbit: the capture moves its own camera (the walk when the level has one, "
+                   "else an orbit); scene: the scene's own active camera, kept still (an "
+                   "authored view)")
+        ->check(CLI::IsMember({"orbit", "scene"}))
+        ->capture_default_str();
     app.add_option("--styles", opt.styles,
-                   "'all' or a comma-separated list of: " + join(registered_styles(), ", "))
+                   "'all' or a comma-separated list of: " + join(registered_styles(), ", ") +
+                       ", level (each object's own style and outline, as the scene gives them; "
+                       "--outline does not apply)")
         ->capture_default_str();
     app.add_option("--frames", opt.frames, "measured frames per style and round")
         ->check(ink::tools::number_in({1, 1000000, true}))

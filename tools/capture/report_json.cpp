@@ -27,6 +27,9 @@ json figures(const std::optional<timing::FrameSummary>& s) {
 
 // The camera path: the walk (script, length, offset) or the orbit (centre, radius, height).
 json camera_json(const CameraPath& p) {
+    if (p.still) {
+        return {{"path", "scene"}, {"screenshot_frame", SCREENSHOT_FRAME}};
+    }
     if (!p.walk.empty()) {
         return {{"path", "walk"},
                 {"walk_file", p.walk_file},

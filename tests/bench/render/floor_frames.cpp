@@ -3,6 +3,7 @@
 // (`valgrind --tool=callgrind --instr-atstart=no`) only the measured frames are counted, as the
 // floor's floor_cg build does, so instruction counts of the two compare frame for frame.
 //   floor-frames [--w 1280] [--h 720] [--style plain] [--frames 60] [--warmup 10]
+// scripts/bench-floor runs it beside the floor and prints the ratios.
 #include "bench_floor.hpp"
 
 #include <ink/core/malloc_tuning.hpp>
@@ -25,12 +26,34 @@
 #endif
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
+
+namespace {
+
+constexpr const char* USAGE =
+    "usage: floor-frames [--w 1..16384] [--h 1..16384] [--style NAME] [--frames 1..100000] "
+    "[--warmup 0..100000]\n"
+    "Draws the floor's mesh case (6 UV spheres, one directional light) through the App and\n"
+    "prints label,case,w,h,frames,median_ms,min_ms,mean_ms,cpu_ms_per_frame.\n";
+
+// A whole decimal number in [lo, hi], or nothing (the caller reports the flag).
+bool parse_int(const std::string& text, long lo, long hi, long& out) {
+    long v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc{} || end != text.data() + text.size() || v < lo || v > hi) {
+        return false;
+    }
+    out = v;
+    return true;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     ink::tune_malloc();
@@ -39,21 +62,37 @@ int main(int argc, char** argv) {
     int frames = 60;
     int warmup = 10;
     std::string style = "plain";
-    for (int i = 1; i + 1 < argc; i += 2) {
+    for (int i = 1; i < argc; i += 2) {
         const std::string a = argv[i];
+        if (a == "-h" || a == "--help") {
+            std::fputs(USAGE, stdout);
+            return 0;
+        }
+        if (i + 1 >= argc) {
+            std::fprintf(stderr, "floor-frames: %s needs a value\n%s", a.c_str(), USAGE);
+            return 2;
+        }
         const std::string v = argv[i + 1];
-        if (a == "--w") {
-            w = static_cast<std::uint32_t>(std::stoul(v));
-        } else if (a == "--h") {
-            h = static_cast<std::uint32_t>(std::stoul(v));
+        long n = 0;
+        bool ok = true;
+        if (a == "--w" || a == "--h") {
+            ok = parse_int(v, 1, 16384, n);
+            (a == "--w" ? w : h) = static_cast<std::uint32_t>(n);
         } else if (a == "--frames") {
-            frames = std::max(1, std::stoi(v));
+            ok = parse_int(v, 1, 100000, n);
+            frames = static_cast<int>(n);
         } else if (a == "--warmup") {
-            warmup = std::max(0, std::stoi(v));
+            ok = parse_int(v, 0, 100000, n);
+            warmup = static_cast<int>(n);
         } else if (a == "--style") {
             style = v;
         } else {
-            std::fprintf(stderr, "floor-frames: unknown option %s\n", a.c_str());
+            std::fprintf(stderr, "floor-frames: unknown option %s\n%s", a.c_str(), USAGE);
+            return 2;
+        }
+        if (!ok) {
+            std::fprintf(stderr, "floor-frames: %s %s: not a whole number in range\n%s", a.c_str(),
+                         v.c_str(), USAGE);
             return 2;
         }
     }

@@ -393,7 +393,7 @@ TEST_F(CaptureToolErrors, UnknownStyle) {
 TEST_F(CaptureToolErrors, UnknownStyleListsTheRegisteredOnes) {
     const fs::path dir = scratch("err-toon") / "out";
     expect_error("--styles plain,toon --frames 1 --out " + dir.string(),
-                 "unknown style 'toon' (all|plain|cel-rgb|cel-hsl|cel-bands", dir);
+                 "unknown style 'toon' (all|level|plain|cel-rgb|cel-hsl|cel-bands", dir);
     EXPECT_FALSE(fs::exists(dir));
 }
 
@@ -444,6 +444,49 @@ TEST_F(CaptureToolErrors, BadWalks) {
     EXPECT_EQ(line_count(err), 1u) << err;
     EXPECT_NE(err.find("bad.walk:2: unknown action 'dance'"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(base / "b" / "report.json"));
+}
+
+// Issue 18: --camera scene keeps the scene's own camera still: every measured frame and round
+// shows the same view, the report says so, and it takes no walk.
+TEST_F(CaptureToolErrors, TheScenesOwnCameraStaysStill) {
+    const fs::path base = scratch("scene-camera");
+    const fs::path demo = fs::path(INK_SOURCE_DIR) / "assets/levels/demo.json";
+    std::string err;
+    const int code = run_tool("--scene " + demo.string() +
+                                  " --camera scene --styles plain --rounds 1 --frames 4 "
+                                  "--warmup 0 --width 96 --height 54 --out " +
+                                  (base / "still").string(),
+                              nullptr, &err);
+    if (no_device(err)) {
+        GTEST_SKIP() << err;
+    }
+    ASSERT_EQ(code, 0) << err;
+    const json r = json::parse(read_bytes(base / "still" / "report.json"));
+    EXPECT_EQ(r["camera"]["path"], "scene");
+    ASSERT_EQ(run_tool("--scene " + demo.string() +
+                           " --seed 7 --camera scene --styles plain --rounds 1 --frames 4 "
+                           "--warmup 0 --width 96 --height 54 --out " +
+                           (base / "seed").string(),
+                       nullptr, &err),
+              0)
+        << err;
+    EXPECT_EQ(load_png(base / "still" / "screenshot-plain.png").rgba,
+              load_png(base / "seed" / "screenshot-plain.png").rgba)
+        << "the seed moves the capture's own camera, not the scene's";
+    // The orbit moves away from the authored view.
+    ASSERT_EQ(run_tool("--scene " + demo.string() +
+                           " --seed 7 --styles plain --rounds 1 --frames 4 --warmup 0 --width 96 "
+                           "--height 54 --out " +
+                           (base / "orbit").string(),
+                       nullptr, &err),
+              0)
+        << err;
+    EXPECT_NE(load_png(base / "still" / "screenshot-plain.png").rgba,
+              load_png(base / "orbit" / "screenshot-plain.png").rgba);
+    expect_error("--camera scene --walk " + (base / "w.walk").string() +
+                     " --styles plain --frames 1 --out " + (base / "x").string(),
+                 "takes no --walk", base / "x");
+    expect_error("--camera sky --frames 1 --out " + (base / "y").string(), "--camera", base / "y");
 }
 
 TEST_F(CaptureToolErrors, UnwritableOut) {
@@ -517,6 +560,29 @@ TEST_F(CaptureToolOutlines, AreMeasuredAgainstTheSameStyleWithout) {
     EXPECT_NE(read_bytes(dir / "screenshot-plain.png"),
               read_bytes(dir / "screenshot-plain_hull.png"))
         << "the outline shows";
+    EXPECT_EQ(r["pipelines"]["created_during_measurement"], 0);
+}
+
+// Issue 18: the `level` segment draws the scene as authored (the courtyard's own styles and
+// outlines), beside a style forced on every object, with no pipeline compiled while measured.
+TEST_F(CaptureToolOutlines, TheLevelSegmentKeepsTheScenesOwnStylesAndOutlines) {
+    const fs::path dir = scratch("level") / "out";
+    std::string err;
+    const int code = run_tool("--styles level,plain --outline none,hull --rounds 1 --frames 3 "
+                              "--warmup 1 --width 160 --height 90 --validate --out " +
+                                  dir.string(),
+                              nullptr, &err);
+    if (no_device(err)) {
+        GTEST_SKIP() << err;
+    }
+    ASSERT_EQ(code, 0) << err;
+    const json r = json::parse(read_bytes(dir / "report.json"));
+    EXPECT_EQ(r["settings"]["styles"], (json{"level", "plain", "plain+hull"}))
+        << "--outline does not apply to the level segment";
+    EXPECT_NE(read_bytes(dir / "screenshot-level.png"), read_bytes(dir / "screenshot-plain.png"))
+        << "the courtyard's hatch and cel objects are not drawn plain";
+    EXPECT_NE(read_bytes(dir / "screenshot-level.png"),
+              read_bytes(dir / "screenshot-plain_hull.png"));
     EXPECT_EQ(r["pipelines"]["created_during_measurement"], 0);
 }
 
