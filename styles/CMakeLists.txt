@@ -28,11 +28,8 @@ target_link_libraries(ink_styles PUBLIC ink::render ink::style_data ink::tam ink
 ink_target_warnings(ink_styles)
 ink_add_shaders(ink_style_shaders SOURCES
     plain/mesh.vert
-    plain/mesh_style.vert
-    plain/mesh_style_srgb.vert
     plain/plain.frag
     cel/cel.frag
-    cel/cel_quantize.frag
     hatch/hatch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(ink_styles ink_style_shaders)

@@ -21,25 +21,22 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         // highlight. (Banding the diffuse term alone also ran 1.5x slower on lavapipe.)
         float intensity = unlit ? 1.0 : band_intensity(light.diffuse + light.specular);
         intensity *= pre;
-        // The band's colour by selects over the forwarded style data (an input indexed per
-        // pixel would be a gather).
-        int band = band_index(intensity, f_style(first + 1), BANDS);
-        vec3 band_color = f_style(first + 2).rgb;
-        for (int i = 1; i < BANDS; ++i) {
-            band_color = band >= i ? f_style(first + 2 + i).rgb : band_color;
-        }
-        color = surface_base_srgb(base) * band_color;
-        // Emission glows on top of the band.
+        // One load from the storage buffer, indexed by the band (a local array indexed per
+        // pixel would go to scratch memory).
+        int band = band_index(intensity, objects[v_object].style[first + 1], BANDS);
+        color = srgb_encode(base.rgb) * objects[v_object].style[first + 2 + band].rgb;
+        // Emission glows on top of the band. A select, not an if: lavapipe 22.3 recompiles a
+        // shader whose branch depends on push constants alone at every push (docs/perf.md).
         bool glow = !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
-        color = glow ? min(color + surface_emissive_srgb(emissive), vec3(1.0)) : color;
+        color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;
     } else {
         // The same lit colour as plain.frag (surface_lit_color), then quantized on screen
         // values.
         vec3 lit = unlit ? base.rgb : base.rgb * (light.diffuse + light.specular) + emissive.rgb;
         vec3 encoded = srgb_encode(lit) * pre;
-        float dark_floor = f_style(first).y;
+        float dark_floor = objects[v_object].style[first].y;
         if (CEL_MODE == CEL_RGB) {
-            color = cel_rgb(encoded, surface_base_srgb(base), SHADES, dark_floor);
+            color = cel_rgb(encoded, srgb_encode(base.rgb), SHADES, dark_floor);
         } else {
             color = cel_hsl(encoded, SHADES, dark_floor);
         }

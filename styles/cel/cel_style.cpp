@@ -118,19 +118,9 @@ gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,
     d.fragment_shader = "cel.frag.spv";
     d.spec_constants.push_back({CEL_CONSTANT_MODE, static_cast<std::uint32_t>(m_mode)});
     if (m_mode == CelMode::Bands) {
-        const std::uint32_t bands = std::clamp<std::uint32_t>(key.style_bits, 1, MAX_BANDS);
-        d.spec_constants.push_back({CEL_CONSTANT_BANDS, bands});
-        // style[0] dark floor, [1] thresholds, [2 + band] band colours (cel.glsl); the bands
-        // multiply the encoded base colour and add the encoded emission.
-        d.spec_constants.push_back({render::SPEC_STYLE_VEC4S, 2 + bands});
-        d.vertex_shader = "mesh_style_srgb.vert.spv";
-        d.spec_constants.push_back({render::SPEC_FORWARD_SRGB, 1});
+        d.spec_constants.push_back(
+            {CEL_CONSTANT_BANDS, std::clamp<std::uint32_t>(key.style_bits, 1, MAX_BANDS)});
     } else {
-        // style[0].y the dark floor. Forwarding the encoded base colour too cost cel-rgb more
-        // in vertex outputs than it saved per pixel at 640 x 360 (docs/perf.md).
-        d.spec_constants.push_back({render::SPEC_STYLE_VEC4S, 1});
-        d.vertex_shader = "mesh_style.vert.spv";
-        d.fragment_shader = "cel_quantize.frag.spv";
         d.spec_constants.push_back(
             {CEL_CONSTANT_SHADES, std::clamp<std::uint32_t>(key.style_bits, 1, MAX_SHADES)});
     }

@@ -4,14 +4,15 @@
 #define INK_SURFACE_GLSL
 
 #include "draw.glsl"
-#include "forward.glsl"
 
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_world_normal;
+layout(location = 2) in vec3 v_view_normal;
 layout(location = 3) in vec2 v_uv;
-// The object's index into objects[] (forward.glsl): a read of objects[v_object] gathers per
-// pixel, so styles read their first style vec4s with f_style(i) instead.
-#define v_object (f_ids.y)
+// The object's index into objects[]: a push constant, uniform over a draw, so llvmpipe loads the
+// object's fields once per draw instead of gathering them per pixel from a flat varying.
+#define v_object (draw.object)
+layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
@@ -33,42 +34,21 @@ layout(constant_id = 17) const bool UNLIT = false;
 
 // Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
 vec4 surface_base_color() {
-    vec4 c = f_base_color;
+    vec4 c = draw.base_color;
     if (TEXTURED) {
         vec4 t = draw.uv_transform;
         vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
     }
-    if (ALPHA_MASK && c.a < f_emissive.w) {
+    if (ALPHA_MASK && c.a < draw.alpha_cutoff) {
         discard;
     }
     return c;
 }
 
-// srgb_encode(base.rgb) of surface_base_color(): from mesh_style_srgb.vert unless textured.
-// (A shader that never reads them defines INK_NO_SRGB_INPUTS: see INK_STYLE_INPUTS.)
-vec3 surface_base_srgb(vec4 base) {
-#ifdef INK_NO_SRGB_INPUTS
-    return srgb_encode(base.rgb);
-#else
-    return FORWARD_SRGB && !TEXTURED ? f_base_srgb.rgb : srgb_encode(base.rgb);
-#endif
-}
-
-// srgb_encode(emissive.rgb) of the draw's emissive colour.
-vec3 surface_emissive_srgb(vec4 emissive) {
-#ifdef INK_NO_SRGB_INPUTS
-    return srgb_encode(emissive.rgb);
-#else
-    return FORWARD_SRGB ? f_emissive_srgb.rgb : srgb_encode(emissive.rgb);
-#endif
-}
-
 // Writes the normal and id targets when the frame has them (every style calls it).
 void write_gbuffer(vec3 n) {
     if (WRITE_NORMAL) {
-        // From the frame's uniforms: a flat varying would cost every pipeline its setup, this
-        // read only the pipelines that write the normal target.
         vec4 view_pos = frame.view * vec4(v_world_pos, 1.0);
         o_normal = vec4(normalize(mat3(frame.view) * n), -view_pos.z);
     }
@@ -85,9 +65,8 @@ vec3 surface_normal() {
 
 // The paper's lighting at this fragment, seen from the camera.
 LightSum surface_light(vec3 n) {
-    vec3 camera = forward_lights() ? f_light0.xyz : frame.camera_pos.xyz;
-    vec3 view_dir = normalize(camera - v_world_pos);
-    return gather_light(v_world_pos, n, view_dir, int(f_ids.x));
+    vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
+    return gather_light(v_world_pos, n, view_dir, v_light_count);
 }
 
 // Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials

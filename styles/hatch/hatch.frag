@@ -69,7 +69,7 @@ float hatch_tone(float x, vec4 h) {
 void main() {
     vec4 base = surface_base_color();
     vec3 n = surface_normal();
-    vec4 emissive = f_emissive;
+    vec4 emissive = draw.emissive;
     bool unlit = UNLIT;
     LightSum light = LightSum(vec3(0.0), vec3(0.0));
     float lightness = 1.0; // unlit materials are fully lit: paper white
@@ -77,13 +77,14 @@ void main() {
         light = surface_light(n);
         lightness = tam_light_lightness(light.diffuse + light.specular);
     }
-    vec4 h = f_style(0);
+    vec4 h = objects[v_object].style[0];
     float tam = hatch_tone(tam_ladder(BLEND, lightness, h.z), h);
     vec3 color;
     if (COMBINE == COMBINE_NONE) {
-        color = surface_base_srgb(base) * tam;
+        color = srgb_encode(base.rgb) * tam;
+        // A select, not an if: see cel.glsl.
         bool glow = !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
-        color = glow ? min(color + surface_emissive_srgb(emissive), vec3(1.0)) : color;
+        color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;
     } else if (COMBINE == COMBINE_CEL_THEN_HATCH) {
         color = cel_shade(base, emissive, light, 1.0, 1) * tam; // eq. 16
     } else {

@@ -167,9 +167,6 @@ gpu::PipelineDesc HatchStyle::specialize(const render::PipelineKey& key,
     const HatchKey k = HatchKey::unpack(key.style_bits);
     gpu::PipelineDesc d = render::scene_pipeline_base(key, targets);
     d.name = std::string(name());
-    // Style data and the encoded base and emissive colours the TAM multiplies (hatch.frag).
-    d.vertex_shader = "mesh_style_srgb.vert.spv";
-    d.spec_constants.push_back({render::SPEC_FORWARD_SRGB, 1});
     d.fragment_shader = "hatch.frag.spv";
     HatchCoords coords = k.coords;
     if (coords == HatchCoords::Uv && (key.flags & render::KEY_NO_UV) != 0) {
@@ -178,23 +175,19 @@ gpu::PipelineDesc HatchStyle::specialize(const render::PipelineKey& key,
     d.spec_constants.push_back({HATCH_CONSTANT_BLEND, static_cast<std::uint32_t>(k.blend)});
     d.spec_constants.push_back({HATCH_CONSTANT_COORDS, static_cast<std::uint32_t>(coords)});
     HatchCombine combine = HatchCombine::None;
-    std::uint32_t style_vec4s = 1; // style[0] the hatch data; combined adds the cel data after it
     if (m_combined) {
         combine = k.order == CombineOrder::CelThenHatch ? HatchCombine::CelThenHatch
                                                         : HatchCombine::HatchThenCel;
         d.spec_constants.push_back({HATCH_CONSTANT_CEL_MODE, static_cast<std::uint32_t>(k.cel)});
         if (k.cel == CelModel::Bands) {
-            const std::uint32_t bands = std::clamp<std::uint32_t>(k.levels, 1, MAX_BANDS);
-            d.spec_constants.push_back({HATCH_CONSTANT_BANDS, bands});
-            style_vec4s += 2 + bands;
+            d.spec_constants.push_back(
+                {HATCH_CONSTANT_BANDS, std::clamp<std::uint32_t>(k.levels, 1, MAX_BANDS)});
         } else {
-            style_vec4s += 1;
             d.spec_constants.push_back(
                 {HATCH_CONSTANT_SHADES, std::clamp<std::uint32_t>(k.levels, 1, MAX_SHADES)});
         }
     }
     d.spec_constants.push_back({HATCH_CONSTANT_COMBINE, static_cast<std::uint32_t>(combine)});
-    d.spec_constants.push_back({render::SPEC_STYLE_VEC4S, style_vec4s});
     return d;
 }
 

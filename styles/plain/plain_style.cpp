@@ -7,7 +7,6 @@ gpu::PipelineDesc PlainStyle::specialize(const render::PipelineKey& key,
     gpu::PipelineDesc d = render::scene_pipeline_base(key, targets);
     d.name = "plain";
     d.fragment_shader = "plain.frag.spv";
-    d.spec_constants.push_back({render::SPEC_STYLE_VEC4S, 0}); // plain reads no style data
     return d;
 }
 

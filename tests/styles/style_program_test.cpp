@@ -73,17 +73,15 @@ TEST_F(StylePrograms, BuiltinStylesAreRegisteredInOrderPlainFirst) {
 
 TEST_F(StylePrograms, CelVariantsAreSpecialisationConstants) {
     const auto rgb = specialize("cel-rgb", 6);
-    EXPECT_EQ(rgb.fragment_shader, "cel_quantize.frag.spv")
-        << "one style input, no encoded colours";
-    EXPECT_EQ(rgb.vertex_shader, "mesh_style.vert.spv");
+    EXPECT_EQ(rgb.fragment_shader, "cel.frag.spv");
+    EXPECT_EQ(rgb.vertex_shader, "mesh.vert.spv");
     EXPECT_EQ(constant(rgb, styles::CEL_CONSTANT_MODE), 0u);
     EXPECT_EQ(constant(rgb, styles::CEL_CONSTANT_SHADES), 6u);
     const auto hsl = specialize("cel-hsl", 4);
-    EXPECT_EQ(hsl.fragment_shader, "cel_quantize.frag.spv");
+    EXPECT_EQ(hsl.fragment_shader, "cel.frag.spv");
     EXPECT_EQ(constant(hsl, styles::CEL_CONSTANT_MODE), 1u);
     EXPECT_EQ(constant(hsl, styles::CEL_CONSTANT_SHADES), 4u);
     const auto bands = specialize("cel-bands", 4);
-    EXPECT_EQ(bands.fragment_shader, "cel.frag.spv");
     EXPECT_EQ(constant(bands, styles::CEL_CONSTANT_MODE), 2u);
     EXPECT_EQ(constant(bands, styles::CEL_CONSTANT_BANDS), 4u);
     // Every variant is a different pipeline; the same key gives the same description.
@@ -93,24 +91,11 @@ TEST_F(StylePrograms, CelVariantsAreSpecialisationConstants) {
     EXPECT_EQ(hsl.depth_format, m_library.targets().depth);
 }
 
-// Each style's vertex shader forwards exactly the style vec4s its fragment shader reads
-// (forward.glsl: each one costs a vertex output); the scene pipelines leave the outline normal
-// out of their vertex input, which only the hull reads.
-TEST_F(StylePrograms, PipelinesForwardTheStyleDataTheyRead) {
-    const auto plain = specialize("plain", 0);
-    EXPECT_EQ(plain.vertex_shader, "mesh.vert.spv") << "plain reads no style data";
-    EXPECT_EQ(constant(plain, render::SPEC_STYLE_VEC4S), 0u);
-    EXPECT_EQ(plain.vertex_layout, gpu::VertexLayout::MeshSurface);
-    EXPECT_EQ(constant(specialize("cel-rgb", 4), render::SPEC_STYLE_VEC4S), 1u) << "the dark floor";
-    EXPECT_EQ(constant(specialize("cel-hsl", 4), render::SPEC_STYLE_VEC4S), 1u);
-    EXPECT_EQ(constant(specialize("cel-bands", 3), render::SPEC_STYLE_VEC4S), 5u)
-        << "dark floor, thresholds and three band colours";
-    EXPECT_EQ(constant(specialize("cel-bands", 4), render::SPEC_STYLE_VEC4S), 6u);
-    EXPECT_EQ(specialize("cel-bands", 4).vertex_layout, gpu::VertexLayout::MeshSurface);
-    // cel-bands reads the encoded base and emission from its vertex shader; rgb and hsl do not.
-    EXPECT_EQ(specialize("cel-bands", 4).vertex_shader, "mesh_style_srgb.vert.spv");
-    EXPECT_EQ(constant(specialize("cel-bands", 4), render::SPEC_FORWARD_SRGB), 1u);
-    EXPECT_FALSE(has_constant(specialize("cel-hsl", 4), render::SPEC_FORWARD_SRGB));
+// The scene pipelines leave the outline normal out of their vertex input (only the hull reads
+// it): lavapipe fetches every attribute a pipeline declares.
+TEST_F(StylePrograms, ScenePipelinesFetchNoOutlineNormal) {
+    EXPECT_EQ(specialize("plain", 0).vertex_layout, gpu::VertexLayout::MeshSurface);
+    EXPECT_EQ(specialize("cel-bands", 3).vertex_layout, gpu::VertexLayout::MeshSurface);
 }
 
 TEST_F(StylePrograms, KeyBitsComeFromCelParamsAndOutOfRangeBitsAreClamped) {

@@ -147,25 +147,23 @@ class LightLayoutGpu : public test::RenderTest {
     }
 };
 
-// Three lights of three types with specular: more light data than the vertex shader forwards
-// (forward.glsl), so the specialised pipeline reads the frame's uniforms per pixel.
+// Three lights of three types with specular.
 TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
     expect_specialised_matches_loop({m_light, spot(), sun(glm::vec3(0.0f))});
 }
 
-// Layouts whose data the vertex shader forwards as flat varyings (at most 8 vec4s: two shared,
-// then 2, 3 or 4 per directional, point or spot light, plus one with specular).
-TEST_F(LightLayoutGpu, ForwardedSpotWithSpecularDrawsWhatTheLoopDraws) {
+// Other layouts: each light type alone and in pairs, with and without specular.
+TEST_F(LightLayoutGpu, SpotWithSpecularDrawsWhatTheLoopDraws) {
     expect_specialised_matches_loop({spot()});
 }
 
-TEST_F(LightLayoutGpu, ForwardedPointAndSunDrawWhatTheLoopDraws) {
+TEST_F(LightLayoutGpu, PointWithRangeAndSunDrawWhatTheLoopDraws) {
     render::GpuLight point = light_of(1, glm::vec3(0.0f));
     point.specular.w = 6.0f; // a range that cuts part of the torus off
     expect_specialised_matches_loop({point, sun(glm::vec3(0.0f))});
 }
 
-TEST_F(LightLayoutGpu, ForwardedTwoSunsWithSpecularDrawWhatTheLoopDraws) {
+TEST_F(LightLayoutGpu, TwoSunsWithSpecularDrawWhatTheLoopDraws) {
     render::GpuLight low = sun(glm::vec3(0.5f, 0.4f, 0.3f));
     low.direction = {-0.6f, -0.2f, -0.7f, 0.0f};
     low.ambient = {0.1f, 0.0f, 0.05f, 0.0f};

@@ -359,7 +359,7 @@ TEST_F(HatchParsing, VariantsAreSpecialisationConstantsAndMeshesWithoutUvsGoTrip
     key.style_bits = k.pack();
     const gpu::PipelineDesc uv = hatch.specialize(key, render::SceneTargets{});
     EXPECT_EQ(uv.fragment_shader, "hatch.frag.spv");
-    EXPECT_EQ(uv.vertex_shader, "mesh_style_srgb.vert.spv");
+    EXPECT_EQ(uv.vertex_shader, "mesh.vert.spv");
     EXPECT_EQ(constant(uv, HATCH_CONSTANT_BLEND), 1u);
     EXPECT_EQ(constant(uv, HATCH_CONSTANT_COORDS), 0u) << "a mesh with UVs uses them";
     EXPECT_EQ(constant(uv, HATCH_CONSTANT_COMBINE), 0u);
@@ -381,14 +381,6 @@ TEST_F(HatchParsing, VariantsAreSpecialisationConstantsAndMeshesWithoutUvsGoTrip
     EXPECT_EQ(constant(c, HATCH_CONSTANT_CEL_MODE), 2u);
     EXPECT_EQ(constant(c, HATCH_CONSTANT_BANDS), 3u);
     EXPECT_NE(gpu::hash(c), gpu::hash(uv));
-    // The style vec4s the vertex shader forwards: the hatch data, then the cel data after it
-    // (dark floor, thresholds, three band colours).
-    EXPECT_EQ(constant(uv, render::SPEC_STYLE_VEC4S), 1u);
-    EXPECT_EQ(constant(c, render::SPEC_STYLE_VEC4S), 6u);
-    k.cel = CelModel::Rgb;
-    key.style_bits = k.pack();
-    EXPECT_EQ(constant(combined.specialize(key, render::SceneTargets{}), render::SPEC_STYLE_VEC4S),
-              2u);
 }
 
 TEST_F(HatchParsing, AddTamRegistersFromCode) {

@@ -142,13 +142,6 @@ inline constexpr std::uint32_t SPEC_LIGHT_TYPES = 15;
 inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
 /// Specialisation constant id of surface.glsl's UNLIT (KHR_materials_unlit material).
 inline constexpr std::uint32_t SPEC_UNLIT = 17;
-/// Specialisation constant id of forward.glsl's STYLE_VEC4S: how many of the object's style
-/// vec4s the fragment shader reads with f_style(i) (at most 7; the default forwards all 7). The
-/// vertex shader forwards only those: each one costs a vertex output.
-inline constexpr std::uint32_t SPEC_STYLE_VEC4S = 18;
-/// Specialisation constant id of forward.glsl's FORWARD_SRGB: the fragment shader reads the
-/// sRGB-encoded base and emissive colours that mesh_style_srgb.vert forwards.
-inline constexpr std::uint32_t SPEC_FORWARD_SRGB = 19;
 
 /// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
 /// depth, the targets the key's target bits name, the alpha-mask, texture, target-write and
