@@ -11,6 +11,7 @@
 #include <ink/render/camera.hpp>
 #include <ink/render/procedural.hpp>
 #include <ink/render/renderer.hpp>
+#include <ink/render/style_system.hpp>
 #include <ink/styles/builtin.hpp>
 #include <ink/styles/outline.hpp>
 #include <ink/tools/image_file.hpp>
@@ -107,13 +108,21 @@ std::unique_ptr<Scene> make_scene(std::uint32_t width, std::uint32_t height,
     key.specular = {0.4f, 0.4f, 0.4f, 0.0f};
     key.ambient = {0.05f, 0.05f, 0.06f, 1.0f};
     s->frame.lights = {key};
+    // As the style system keys an App's draws: on the frame's light layout (the pipelines that
+    // unroll the light loop), not LIGHTS_ANY.
+    const std::uint32_t lights = render::light_layout(s->frame.lights);
+    for (render::DrawItem& item : s->frame.draws.items) {
+        item.key.lights = lights;
+    }
     s->frame.view = render::frame_bounds({-6, -1, -6}, {6, 1, 6},
                                          static_cast<float>(width) / static_cast<float>(height));
     // Every layout the pass list may plan, as App::prepare prewarms them.
     std::vector<render::PipelineKey> keys;
-    keys.push_back(render::PipelineKey{});
+    render::PipelineKey base;
+    base.lights = lights;
+    keys.push_back(base);
     for (const std::uint8_t targets : s->renderer->scene_target_layouts()) {
-        render::PipelineKey k;
+        render::PipelineKey k = base;
         k.targets = targets;
         keys.push_back(k);
     }
