@@ -4,7 +4,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <mutex>
 #include <string>
 
@@ -131,16 +133,96 @@ Result<void> check_image_limits(const ImageInfo& info, const LoadOptions& option
     return {};
 }
 
-Result<scene::ImageData> decode_image(std::span<const std::byte> bytes, std::string_view name,
+namespace {
+
+std::uint32_t be32(std::span<const std::byte> b, std::size_t at) {
+    return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) |
+           (std::uint32_t(b[at + 2]) << 8) | std::uint32_t(b[at + 3]);
+}
+
+// JPEG: copies marker segments up to the scan, leaving out APP2 ICC_PROFILE ones. A malformed
+// segment ends the walk (the rest is copied; the decoder reports it).
+std::vector<std::byte> strip_jpeg_icc(std::span<const std::byte> b) {
+    std::vector<std::byte> out(b.begin(), b.begin() + 2); // SOI
+    std::size_t at = 2;
+    static constexpr char ICC[] = "ICC_PROFILE"; // then a NUL
+    while (at + 4 <= b.size() && b[at] == std::byte{0xFF}) {
+        const auto marker = static_cast<std::uint8_t>(b[at + 1]);
+        if (marker == 0xDA || marker == 0xD9 || marker == 0xFF || marker == 0x01 ||
+            (marker >= 0xD0 && marker <= 0xD7)) {
+            break; // the scan, the end, fill bytes or a standalone marker: copy as is
+        }
+        const std::size_t length = (std::size_t(static_cast<std::uint8_t>(b[at + 2])) << 8) |
+                                   static_cast<std::uint8_t>(b[at + 3]);
+        if (length < 2 || at + 2 + length > b.size()) {
+            break;
+        }
+        const bool icc = marker == 0xE2 && length >= 2 + sizeof(ICC) &&
+                         std::memcmp(b.data() + at + 4, ICC, sizeof(ICC)) == 0;
+        if (!icc) {
+            out.insert(out.end(), b.begin() + at, b.begin() + at + 2 + length);
+        }
+        at += 2 + length;
+    }
+    out.insert(out.end(), b.begin() + std::min(at, b.size()), b.end());
+    return out;
+}
+
+// PNG: copies every chunk but iCCP. A malformed chunk ends the walk, as above.
+std::vector<std::byte> strip_png_icc(std::span<const std::byte> b) {
+    std::vector<std::byte> out(b.begin(), b.begin() + 8); // signature
+    std::size_t at = 8;
+    while (at + 12 <= b.size()) {
+        const std::uint64_t length = be32(b, at);
+        if (length > b.size() - at - 12) {
+            break;
+        }
+        const bool icc = std::memcmp(b.data() + at + 4, "iCCP", 4) == 0;
+        if (!icc) {
+            out.insert(out.end(), b.begin() + at, b.begin() + at + 12 + length);
+        }
+        at += 12 + length;
+    }
+    out.insert(out.end(), b.begin() + std::min(at, b.size()), b.end());
+    return out;
+}
+
+} // namespace
+
+std::vector<std::byte> strip_color_profiles(std::span<const std::byte> bytes) {
+    const auto starts = [&](std::initializer_list<std::uint8_t> magic) {
+        if (bytes.size() < magic.size()) {
+            return false;
+        }
+        std::size_t i = 0;
+        for (const std::uint8_t m : magic) {
+            if (static_cast<std::uint8_t>(bytes[i++]) != m) {
+                return false;
+            }
+        }
+        return true;
+    };
+    if (starts({0xFF, 0xD8})) {
+        return strip_jpeg_icc(bytes);
+    }
+    if (starts({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) {
+        return strip_png_icc(bytes);
+    }
+    return {bytes.begin(), bytes.end()};
+}
+
+Result<scene::ImageData> decode_image(std::span<const std::byte> encoded, std::string_view name,
                                       const LoadOptions& options) {
     // Only the reader the magic bytes chose may run: never let OIIO try its other readers.
     static std::once_flag once;
     std::call_once(once, [] { OIIO::attribute("try_all_readers", 0); });
-    Result<ImageInfo> info = probe_image(bytes);
+    Result<ImageInfo> info = probe_image(encoded);
     if (!info) {
         return ink::error(info.error().kind, fail(name, info.error().message));
     }
     INK_TRY(check_image_limits(*info, options, name));
+    const std::vector<std::byte> stripped = strip_color_profiles(encoded);
+    const std::span<const std::byte> bytes(stripped);
 
     const char* format = info->format == ImageFormat::Png ? "png" : "jpeg";
     auto input = OIIO::ImageInput::create(format);

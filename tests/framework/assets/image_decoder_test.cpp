@@ -154,3 +154,56 @@ TEST(ImageDecoder, SideLimitAndTruncatedData) {
 }
 
 } // namespace
+
+namespace {
+
+// `bytes` with `segment` inserted after the first `at` bytes.
+std::vector<std::uint8_t> insert_at(std::vector<std::uint8_t> bytes, std::size_t at,
+                                    const std::vector<std::uint8_t>& segment) {
+    bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(at), segment.begin(), segment.end());
+    return bytes;
+}
+
+std::vector<std::uint8_t> as_u8(const std::vector<std::byte>& b) {
+    std::vector<std::uint8_t> out;
+    for (const std::byte x : b) {
+        out.push_back(static_cast<std::uint8_t>(x));
+    }
+    return out;
+}
+
+} // namespace
+
+// The fuzzer's one-hour run found Debian's OpenImageIO 2.4 crashing (SEGV in decode_icc_profile)
+// on a JPEG texture with a malformed ICC profile. Profiles are stripped before decoding: a JPEG's
+// APP2 ICC_PROFILE segment and a PNG's iCCP chunk go, everything else stays, and the image still
+// decodes to the same pixels.
+TEST(ImageDecoder, ColourProfilesAreStrippedBeforeDecoding) {
+    fixtures::TempDir dir;
+    const std::vector<std::uint8_t> rgb(8 * 8 * 3, 90);
+    const std::vector<std::uint8_t> jpeg = encode_with_oiio(dir / "p.jpg", 8, 8, 3, rgb);
+    // A bogus profile: header claims 0x7fffffff tags.
+    std::vector<std::uint8_t> icc = {0xFF, 0xE2, 0x00, 0x00};
+    for (const char c : std::string("ICC_PROFILE")) {
+        icc.push_back(static_cast<std::uint8_t>(c));
+    }
+    icc.insert(icc.end(), {0, 1, 1});
+    icc.resize(icc.size() + 132, 0xFF);
+    icc[2] = static_cast<std::uint8_t>((icc.size() - 2) >> 8);
+    icc[3] = static_cast<std::uint8_t>(icc.size() - 2);
+    const std::vector<std::uint8_t> with_icc = insert_at(jpeg, 2, icc);
+    EXPECT_EQ(as_u8(strip_color_profiles(as_bytes(with_icc))), jpeg);
+    Result<scene::ImageData> decoded = decode_image(as_bytes(with_icc), "icc.jpg");
+    ASSERT_TRUE(decoded) << decoded.error().message;
+    Result<scene::ImageData> plain = decode_image(as_bytes(jpeg), "plain.jpg");
+    ASSERT_TRUE(plain) << plain.error().message;
+    EXPECT_EQ(decoded->rgba, plain->rgba);
+
+    const auto png = fixtures::make_png(2, 2, {1, 2, 3, 4});
+    std::vector<std::uint8_t> iccp = {0, 0, 0, 4, 'i', 'C', 'C', 'P', 'x', 0, 0, 0, 9, 9, 9, 9};
+    const std::vector<std::uint8_t> png_icc = insert_at(png, 8 + 25, iccp); // after IHDR
+    EXPECT_EQ(as_u8(strip_color_profiles(as_bytes(png_icc))), png);
+    // Not an image: unchanged.
+    const std::vector<std::uint8_t> text = {'h', 'i'};
+    EXPECT_EQ(as_u8(strip_color_profiles(as_bytes(text))), text);
+}

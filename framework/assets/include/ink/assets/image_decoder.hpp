@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace ink::assets {
 
@@ -32,6 +33,12 @@ Result<ImageInfo> probe_image(std::span<const std::byte> bytes);
 /// max_image_bytes (RGBA8).
 Result<void> check_image_limits(const ImageInfo& info, const LoadOptions& options,
                                 std::string_view name);
+
+/// The bytes without embedded ICC colour profiles: a JPEG's APP2 "ICC_PROFILE" segments, a
+/// PNG's iCCP chunk; anything else unchanged. Textures are sRGB by glTF's rules, so the profiles
+/// are unused, and Debian's OpenImageIO 2.4 crashes on some malformed ones (found by the fuzzer:
+/// a SEGV in its decode_icc_profile). decode_image() strips them before decoding.
+std::vector<std::byte> strip_color_profiles(std::span<const std::byte> bytes);
 
 /// Decodes a PNG or JPEG to RGBA8 after probe_image() and check_image_limits(); `name` goes
 /// into the result and into error messages.
