@@ -135,9 +135,8 @@ Result<void> check_image_limits(const ImageInfo& info, const LoadOptions& option
 
 namespace {
 
-std::uint32_t be32(std::span<const std::byte> b, std::size_t at) {
-    return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) |
-           (std::uint32_t(b[at + 2]) << 8) | std::uint32_t(b[at + 3]);
+const unsigned char* u8(std::span<const std::byte> b, std::size_t at) {
+    return reinterpret_cast<const unsigned char*>(b.data()) + at;
 }
 
 // JPEG: copies marker segments up to the scan, leaving out APP2 ICC_PROFILE ones. A malformed
@@ -152,8 +151,7 @@ std::vector<std::byte> strip_jpeg_icc(std::span<const std::byte> b) {
             (marker >= 0xD0 && marker <= 0xD7)) {
             break; // the scan, the end, fill bytes or a standalone marker: copy as is
         }
-        const std::size_t length = (std::size_t(static_cast<std::uint8_t>(b[at + 2])) << 8) |
-                                   static_cast<std::uint8_t>(b[at + 3]);
+        const std::size_t length = be16(u8(b, at + 2));
         if (length < 2 || at + 2 + length > b.size()) {
             break;
         }
@@ -173,7 +171,7 @@ std::vector<std::byte> strip_png_icc(std::span<const std::byte> b) {
     std::vector<std::byte> out(b.begin(), b.begin() + 8); // signature
     std::size_t at = 8;
     while (at + 12 <= b.size()) {
-        const std::uint64_t length = be32(b, at);
+        const std::uint64_t length = be32(u8(b, at));
         if (length > b.size() - at - 12) {
             break;
         }
