@@ -15,7 +15,8 @@ target_link_libraries(ink_game_sim PUBLIC ink::core ink::assets glm::glm
                                    PRIVATE PkgConfig::BULLET nlohmann_json::nlohmann_json)
 ink_target_warnings(ink_game_sim)
 
-add_library(ink_game STATIC src/game_app.cpp src/game_inputs.cpp src/style_override.cpp)
+add_library(ink_game STATIC src/game_app.cpp src/game_inputs.cpp src/param_panel.cpp src/pick.cpp
+                            src/style_override.cpp)
 add_library(ink::game ALIAS ink_game)
 target_include_directories(ink_game PUBLIC src)
 target_link_libraries(ink_game PUBLIC ink::game_sim ink::app ink::styles ink::tools_common)

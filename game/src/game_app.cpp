@@ -1,6 +1,8 @@
 // The game with the App: a window (or an offscreen target), the level drawn with its looks, the
 // player's camera, the keys, the HUD.
 #include "game.hpp"
+#include "param_panel.hpp"
+#include "pick.hpp"
 #include "simulation.hpp"
 #include "style_override.hpp"
 
@@ -23,6 +25,7 @@ namespace {
 
 constexpr const char* TOOL = "inkwell-game";
 constexpr float MOUSE_DEGREES_PER_PIXEL = 0.1f;
+constexpr float PICK_DISTANCE = 60.0f; // metres: the far side of the courtyard
 
 using platform::Key;
 
@@ -57,11 +60,11 @@ struct GameState {
     ecs::Entity camera = ecs::NULL_ENTITY;
     StyleOverride looks;
     OutlineToggle outlines;
+    ParamPanel panel;
     glm::vec3 previous_eye{0.0f};
     bool paused = false; ///< draw without stepping (the screenshot frame)
     bool mouse_captured = false;
     bool outlines_warned = false; ///< "no outline pass" said once
-    bool panel_warned = false;    ///< "F1 panel not built" said once
 };
 
 void capture_mouse(GameState& g, bool capture) {
@@ -77,6 +80,93 @@ bool outlines_drawn(app::App& app) {
     const std::vector<std::string> names = app.renderer().pass_names();
     return std::find(names.begin(), names.end(), "hull") != names.end() ||
            std::find(names.begin(), names.end(), "edges") != names.end();
+}
+
+// The name the style library gives an object's style now.
+std::string style_of(GameState& g, const ecs::World& world, ecs::Entity e) {
+    const scene::Style* s = world.try_get<scene::Style>(e);
+    return std::string(g.app->styles().name_of(s != nullptr ? s->id : scene::DEFAULT_STYLE));
+}
+
+// The object under the crosshair: the player's view ray against every visible object's bounds.
+std::optional<ecs::Entity> object_under_crosshair(GameState& g, ecs::World& world) {
+    CharacterController& player = g.sim->player();
+    PickRay ray;
+    ray.origin = player.eye();
+    ray.direction = player.view_rotation() * glm::vec3(0.0f, 0.0f, -1.0f);
+    ray.max_distance = PICK_DISTANCE;
+    const RayHit hit = g.sim->world().ray(ray.origin, ray.origin + ray.direction * PICK_DISTANCE);
+    if (hit.hit) {
+        ray.surface = hit.fraction * PICK_DISTANCE;
+    }
+    std::vector<PickBox> boxes;
+    world.view<const scene::Renderable, const scene::WorldTransform>().each(
+        [&](ecs::Entity e, const scene::Renderable& r, const scene::WorldTransform& wt) {
+            if (r.visible && r.mesh.valid()) {
+                const render::MeshInfo& mesh = g.app->renderer().mesh(r.mesh);
+                boxes.push_back({e, wt.matrix, mesh.bounds_min, mesh.bounds_max});
+            }
+        });
+    return pick(boxes, ray);
+}
+
+void open_panel(GameState& g, ecs::World& world) {
+    const std::optional<ecs::Entity> target = object_under_crosshair(g, world);
+    std::string name;
+    if (target) {
+        const scene::Name* n = world.try_get<scene::Name>(*target);
+        name = n != nullptr && !n->value.empty() ? n->value
+                                                 : "object " + std::to_string(target->index());
+        log::info("game", "F1 panel: {} ({})", name, style_of(g, world, *target));
+    } else {
+        log::info("game", "F1 panel: nothing under the crosshair");
+    }
+    g.panel.open(target, std::move(name));
+}
+
+// The panel's keys while it is open: rows, values, picking again.
+void panel_key(GameState& g, ecs::World& world, ScriptKey key) {
+    if (key == ScriptKey::Tab) {
+        open_panel(g, world);
+        return;
+    }
+    const std::optional<ecs::Entity> target = g.panel.target();
+    if (!target || !world.valid(*target)) {
+        return;
+    }
+    const std::string style = style_of(g, world, *target);
+    if (key == ScriptKey::Up || key == ScriptKey::Down) {
+        g.panel.select(world, style, key == ScriptKey::Up ? -1 : 1);
+        return;
+    }
+    const std::optional<PanelRow> changed =
+        g.panel.adjust(world, style, key == ScriptKey::Right ? 1 : -1);
+    if (!changed) {
+        return;
+    }
+    log::info("game", "{}: {} = {}", g.panel.target_name(), changed->label, changed->value);
+    // Shades, bands, blends and coordinates are specialisation constants: make the pipeline
+    // now, between this frame's systems, rather than draw a stand-in.
+    if (auto made = g.app->prewarm(); !made) {
+        log::error("game", "the edited look has no pipeline: {}", made.error().message);
+    }
+}
+
+// The panel on the HUD, redrawn every frame (the values change under it: keys 0-6, O).
+void show_panel(GameState& g, ecs::World& world) {
+    render::Hud* hud = g.app->hud();
+    if (hud == nullptr) {
+        return;
+    }
+    hud->crosshair = g.panel.is_open();
+    if (!g.panel.is_open()) {
+        hud->set_panel({});
+        return;
+    }
+    const std::optional<ecs::Entity> target = g.panel.target();
+    const std::string style =
+        target && world.valid(*target) ? style_of(g, world, *target) : std::string();
+    hud->set_panel(g.panel.lines(world, style));
 }
 
 // A view key pressed (by the player or a script): styles, outlines, HUD, panel.
@@ -100,19 +190,25 @@ void view_key(GameState& g, ecs::World& world, ScriptKey key) {
         if (g.app->hud() != nullptr) {
             g.app->hud()->toggle();
         }
-    } else if (key == ScriptKey::F1 && !g.panel_warned) {
-        log::warn("game", "F1: the style parameter panel is not built yet (docs/game.md)");
-        g.panel_warned = true;
+    } else if (key == ScriptKey::F1) {
+        if (g.panel.is_open()) {
+            g.panel.close();
+        } else {
+            open_panel(g, world);
+        }
+    } else if (g.panel.is_open()) {
+        panel_key(g, world, key);
     }
 }
 
 // The player's keys that change what is shown, and Esc; a window only.
 void handle_view_keys(GameState& g, ecs::World& world, platform::InputState& in) {
     const std::pair<Key, ScriptKey> keys[] = {
-        {Key::Num0, ScriptKey::Num0}, {Key::Num1, ScriptKey::Num1}, {Key::Num2, ScriptKey::Num2},
-        {Key::Num3, ScriptKey::Num3}, {Key::Num4, ScriptKey::Num4}, {Key::Num5, ScriptKey::Num5},
-        {Key::Num6, ScriptKey::Num6}, {Key::O, ScriptKey::O},       {Key::H, ScriptKey::H},
-        {Key::F1, ScriptKey::F1}};
+        {Key::Num0, ScriptKey::Num0}, {Key::Num1, ScriptKey::Num1},   {Key::Num2, ScriptKey::Num2},
+        {Key::Num3, ScriptKey::Num3}, {Key::Num4, ScriptKey::Num4},   {Key::Num5, ScriptKey::Num5},
+        {Key::Num6, ScriptKey::Num6}, {Key::O, ScriptKey::O},         {Key::H, ScriptKey::H},
+        {Key::F1, ScriptKey::F1},     {Key::Up, ScriptKey::Up},       {Key::Down, ScriptKey::Down},
+        {Key::Left, ScriptKey::Left}, {Key::Right, ScriptKey::Right}, {Key::Tab, ScriptKey::Tab}};
     for (const auto& [platform_key, key] : keys) {
         if (in.was_pressed(platform_key)) {
             view_key(g, world, key);
@@ -179,6 +275,7 @@ void player_system(GameState& g, ecs::World& world) {
     t.translation =
         sim.scripted() ? sim.player().eye() : glm::mix(g.previous_eye, sim.player().eye(), alpha);
     t.rotation = sim.player().view_rotation();
+    show_panel(g, world);
 }
 
 ecs::Entity make_camera(ecs::World& world) {

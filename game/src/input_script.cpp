@@ -13,7 +13,8 @@ namespace ink::game {
 namespace {
 
 constexpr std::array<std::string_view, SCRIPT_KEY_COUNT> KEY_NAMES = {
-    "W", "A", "S", "D", "Space", "Shift", "0", "1", "2", "3", "4", "5", "6", "O", "H", "F1"};
+    "W", "A", "S", "D", "Space", "Shift", "0",    "1",    "2",     "3",  "4",
+    "5", "6", "O", "H", "F1",    "Up",    "Down", "Left", "Right", "Tab"};
 
 bool same_ignoring_case(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -100,14 +101,16 @@ Result<std::vector<ScriptEvent>> parse_input_script(std::string_view text,
             e.action = action == "press" ? ScriptAction::Press : ScriptAction::Release;
             args = 1;
             if (w.size() < 3) {
-                return fail(std::string(action) + " needs a key (W A S D Space Shift 0-6 O H F1)");
+                return fail(std::string(action) +
+                            " needs a key (W A S D Space Shift 0-6 O H F1 Up Down Left Right Tab)");
             }
             const auto it =
                 std::find_if(KEY_NAMES.begin(), KEY_NAMES.end(),
                              [&](std::string_view k) { return same_ignoring_case(k, w[2]); });
             if (it == KEY_NAMES.end()) {
                 return fail("unknown key '" + std::string(w[2]) +
-                            "' (expected W, A, S, D, Space, Shift, 0-6, O, H or F1)");
+                            "' (expected W, A, S, D, Space, Shift, 0-6, O, H, F1, Up, Down, Left, "
+                            "Right or Tab)");
             }
             e.key = static_cast<ScriptKey>(it - KEY_NAMES.begin());
         } else if (action == "look" || action == "resize") {

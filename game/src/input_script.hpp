@@ -2,8 +2,8 @@
 // Input scripts: a text file of timed input events that drives a scripted run (docs/game.md).
 // One event per line, `SECONDS ACTION [ARGS]`; `#` starts a comment. Actions: press KEY,
 // release KEY (the movement keys W A S D Space Shift, held until released; the view keys 0-6 O H
-// F1, acting once when pressed), look DYAW DPITCH (degrees), quit; for window tests also
-// resize W H, minimize, restore.
+// F1 and the panel's Up Down Left Right Tab, acting once when pressed), look DYAW DPITCH (degrees),
+// quit; for window tests also resize W H, minimize, restore.
 
 #include <ink/core/result.hpp>
 
@@ -35,14 +35,20 @@ enum class ScriptKey : std::uint8_t {
     Num6,
     O,
     H,
-    F1
+    F1,
+    Up,
+    Down,
+    Left,
+    Right,
+    Tab
 };
 /// Number of movement keys (W .. Shift), the ones a step reads.
 inline constexpr std::size_t MOVE_KEY_COUNT = 6;
 /// Number of ScriptKey values.
-inline constexpr std::size_t SCRIPT_KEY_COUNT = 16;
+inline constexpr std::size_t SCRIPT_KEY_COUNT = 21;
 
-/// Whether a key is a view key (0-6, O, H, F1): it acts on press, in the game, not the step.
+/// Whether a key is a view key (0-6, O, H, F1, the panel's arrows and Tab): it acts on press, in
+/// the game, not the step.
 constexpr bool is_view_key(ScriptKey key) {
     return static_cast<std::size_t>(key) >= MOVE_KEY_COUNT;
 }

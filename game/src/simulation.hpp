@@ -41,8 +41,8 @@ class Simulation {
 
     /// Applies the script events due at the start of the next step (movement keys, look,
     /// quit) and returns the others for the caller: window events (resize, minimize, restore)
-    /// and view key presses (0-6, O, H, F1; their releases are dropped). Does nothing without
-    /// a script.
+    /// and view key presses (0-6, O, H, F1, Up, Down, Left, Right, Tab; their releases are
+    /// dropped). Does nothing without a script.
     std::vector<ScriptEvent> apply_due_events();
     /// One fixed step with the keys held now.
     void step();

@@ -307,17 +307,19 @@ class GameKeys : public GameTool {
         std::string err;
     };
     // Presses `keys` (script lines without the time) at t = 0 and draws a few frames.
-    Shot run_keys(const std::string& name, const std::vector<std::string>& keys, bool hud = false) {
+    Shot run_keys(const std::string& name, const std::vector<std::string>& keys, bool hud = false,
+                  const std::string& env = "") {
         std::string script;
         for (const std::string& k : keys) {
             script += "0 press " + k + "\n";
         }
         script += "0.05 quit\n";
         const fs::path shot = file(name + ".png");
-        const auto r =
-            run_tool(GAME, "--input " + file(name + ".txt", script).string() +
-                               " --headless --validate --width 160 --height 90 " +
-                               (hud ? "" : "--no-hud ") + "--screenshot " + shot.string());
+        const auto r = run_tool(GAME,
+                                "--input " + file(name + ".txt", script).string() +
+                                    " --headless --validate --width 160 --height 90 " +
+                                    (hud ? "" : "--no-hud ") + "--screenshot " + shot.string(),
+                                env);
         if (r.code != 0 && no_device(r.err)) {
             m_skip = r.err;
             return {};
@@ -371,7 +373,6 @@ TEST_F(GameKeys, UnregisteredStylesDrawPlainWithOneWarningAndOutlinesSaySoOnce) 
     } else {
         EXPECT_GT(differing_pixels(hatch.image, plain.image), 0u) << "hatch registered: its look";
     }
-    EXPECT_EQ(count(hatch.err, "the style parameter panel is not built"), 1u) << hatch.err;
 
     const Shot level = run_keys("level", {});
     const Shot bare = run_keys("bare", {"O"});
@@ -381,6 +382,28 @@ TEST_F(GameKeys, UnregisteredStylesDrawPlainWithOneWarningAndOutlinesSaySoOnce) 
     } else {
         EXPECT_GT(differing_pixels(bare.image, level.image), 0u) << "O hides the outlines";
     }
+}
+
+TEST_F(GameKeys, F1EditsTheObjectUnderTheCrosshairLive) {
+    // The spawn view looks at the sculpture (the torus knot); 4 draws it cel-bands, 3 bands.
+    const Shot bands = run_keys("bands", {"4"});
+    if (!m_skip.empty()) {
+        GTEST_SKIP() << m_skip;
+    }
+    const std::string info = "INK_LOG_LEVEL=info";
+    const Shot opened = run_keys("opened", {"4", "F1"}, false, info);
+    const Shot closed = run_keys("closed", {"4", "F1", "F1"});
+    const Shot edited = run_keys("edited", {"4", "F1", "Right", "F1"}, false, info);
+    EXPECT_NE(opened.err.find("F1 panel: sculpture knot (cel-bands)"), std::string::npos)
+        << opened.err;
+    EXPECT_GT(differing_pixels(opened.image, bands.image), 500u) << "the panel and the crosshair";
+    EXPECT_EQ(differing_pixels(closed.image, bands.image), 0u) << "F1 again closes it";
+    // Right on the first row: four bands, drawn at once with a pipeline made for them.
+    EXPECT_NE(edited.err.find("sculpture knot: bands = 4"), std::string::npos) << edited.err;
+    EXPECT_EQ(count(edited.err, "not prewarmed"), 0u) << edited.err;
+    const std::size_t changed = differing_pixels(edited.image, bands.image);
+    EXPECT_GT(changed, 20u) << "the knot shows a fourth band";
+    EXPECT_LT(changed, 160u * 90u / 8u) << "only the knot changes";
 }
 
 TEST_F(GameKeys, HTogglesTheHud) {

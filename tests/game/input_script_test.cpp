@@ -58,12 +58,16 @@ TEST(InputScript, ParsesEveryActionAndKey) {
 
 TEST(InputScript, ParsesTheViewKeys) {
     const auto events = parse_input_script("0 press 0\n0 press 1\n0 press 6\n0 press o\n"
-                                           "0 press H\n0 press f1\n0 release 3\n",
+                                           "0 press H\n0 press f1\n0 release 3\n0 press Up\n"
+                                           "0 press down\n0 press Left\n0 press RIGHT\n"
+                                           "0 press tab\n",
                                            "keys.txt");
     ASSERT_TRUE(events) << events.error().message;
-    ASSERT_EQ(events->size(), 7u);
-    const ScriptKey expected[] = {ScriptKey::Num0, ScriptKey::Num1, ScriptKey::Num6, ScriptKey::O,
-                                  ScriptKey::H,    ScriptKey::F1,   ScriptKey::Num3};
+    ASSERT_EQ(events->size(), 12u);
+    const ScriptKey expected[] = {ScriptKey::Num0, ScriptKey::Num1,  ScriptKey::Num6,
+                                  ScriptKey::O,    ScriptKey::H,     ScriptKey::F1,
+                                  ScriptKey::Num3, ScriptKey::Up,    ScriptKey::Down,
+                                  ScriptKey::Left, ScriptKey::Right, ScriptKey::Tab};
     for (std::size_t i = 0; i < events->size(); ++i) {
         EXPECT_EQ((*events)[i].key, expected[i]) << "line " << i + 1;
         EXPECT_TRUE(is_view_key((*events)[i].key));

@@ -103,9 +103,8 @@ Result<void> App::prepare() {
     m_schedule.run_startup(*m_world);
     INK_TRY(m_renderer->finish_uploads());
     scene::propagate_transforms(*m_world);
-    const std::vector<render::PipelineKey> keys = m_style_system->prewarm_keys(*m_world);
     m_styles.unfreeze();
-    INK_TRY(m_styles.prewarm(*m_device, keys));
+    INK_TRY(m_styles.prewarm(*m_device, m_style_system->prewarm_keys(*m_world)));
     INK_TRY(m_renderer->prepare(m_presenter->format()));
     if (m_hud) {
         INK_TRY(m_hud->prepare(m_presenter->format()));
@@ -120,6 +119,16 @@ Result<void> App::prepare() {
     }
     m_prepared = true;
     return {};
+}
+
+Result<std::uint64_t> App::prewarm() {
+    const std::uint64_t before = m_device->pipelines_created();
+    if (!m_prepared) {
+        INK_TRY(prepare());
+    } else {
+        INK_TRY(m_styles.prewarm(*m_device, m_style_system->prewarm_keys(*m_world)));
+    }
+    return m_device->pipelines_created() - before;
 }
 
 Result<bool> App::frame() {

@@ -57,10 +57,27 @@ ImVec4 color_of(HudLineKind kind) {
         return {1.0f, 0.85f, 0.55f, 1.0f}; // warm ink on the dark panel
     case HudLineKind::Unavailable:
         return {0.62f, 0.62f, 0.62f, 1.0f};
+    case HudLineKind::Selected:
+        return {0.55f, 0.95f, 1.0f, 1.0f}; // the row an application's panel edits
     case HudLineKind::Normal:
         break;
     }
     return {0.94f, 0.94f, 0.94f, 1.0f};
+}
+
+// A text panel's size, from the text itself, so it is right in the first frame (an
+// auto-resizing ImGui window is measured one frame and shown the next). Inside a frame.
+ImVec2 text_size(const std::vector<HudLine>& lines) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float width = 0.0f;
+    for (const HudLine& line : lines) {
+        const char* text = line.text.c_str();
+        width = std::max(width, ImGui::CalcTextSize(text, text + line.text.size()).x);
+    }
+    const float n = static_cast<float>(lines.size());
+    return {std::ceil(width + 2.0f * style.WindowPadding.x),
+            std::ceil(n * ImGui::GetTextLineHeight() + (n - 1.0f) * style.ItemSpacing.y +
+                      2.0f * style.WindowPadding.y)};
 }
 
 } // namespace
@@ -316,7 +333,9 @@ OverlayFn Hud::overlay() {
 void Hud::record(gpu::CommandList& commands, gpu::Extent extent, gpu::Format format) {
     m_own = {};
     m_panel = {};
-    if (!enabled || extent.width == 0 || extent.height == 0 || m_lines.empty()) {
+    m_app_panel = {};
+    const bool stats = enabled && !m_lines.empty();
+    if (extent.width == 0 || extent.height == 0 || (!stats && m_app_lines.empty() && !crosshair)) {
         return;
     }
     const bool prepared = std::any_of(m_pipelines.begin(), m_pipelines.end(),
@@ -346,37 +365,57 @@ void Hud::layout(gpu::Extent extent) {
     io.DisplaySize = {static_cast<float>(extent.width), static_cast<float>(extent.height)};
     io.DeltaTime = 1.0f / 60.0f; // nothing animates; ImGui only needs it positive
     ImGui::NewFrame();
-    // The panel is sized from the text itself, so it is right in the first frame (an
-    // auto-resizing ImGui window is measured one frame and shown the next).
-    const ImGuiStyle& style = ImGui::GetStyle();
-    float width = 0.0f;
-    for (const HudLine& line : m_lines) {
-        const char* text = line.text.c_str();
-        width = std::max(width, ImGui::CalcTextSize(text, text + line.text.size()).x);
+    const float margin = m_options.margin_px;
+    if (enabled && !m_lines.empty()) {
+        m_panel = text_window("##inkwell-hud", m_lines, margin, margin, false);
     }
-    const float n = static_cast<float>(m_lines.size());
-    const ImVec2 size(std::ceil(width + 2.0f * style.WindowPadding.x),
-                      std::ceil(n * ImGui::GetTextLineHeight() + (n - 1.0f) * style.ItemSpacing.y +
-                                2.0f * style.WindowPadding.y));
-    ImGui::SetNextWindowPos({m_options.margin_px, m_options.margin_px}, ImGuiCond_Always);
+    if (!m_app_lines.empty()) {
+        // Top right; below the statistics when the output is too narrow for both side by side.
+        const float width = text_size(m_app_lines).x;
+        const bool beside = m_panel.width == 0.0f ||
+                            m_panel.x + m_panel.width + margin <= io.DisplaySize.x - margin - width;
+        const float y = beside ? margin : m_panel.y + m_panel.height + margin;
+        m_app_panel =
+            text_window("##inkwell-app-panel", m_app_lines, io.DisplaySize.x - margin, y, true);
+    }
+    if (crosshair) {
+        // Two dark-edged light strokes, legible on paper white and on ink.
+        ImDrawList* draw = ImGui::GetForegroundDrawList();
+        const ImVec2 c(std::floor(io.DisplaySize.x * 0.5f) + 0.5f,
+                       std::floor(io.DisplaySize.y * 0.5f) + 0.5f);
+        const float r = 6.0f * m_options.font_scale;
+        for (const auto& [color, thickness] : {std::pair{IM_COL32(20, 20, 24, 220), 4.0f},
+                                               std::pair{IM_COL32(250, 250, 250, 255), 2.0f}}) {
+            draw->AddLine({c.x - r, c.y}, {c.x + r, c.y}, color, thickness);
+            draw->AddLine({c.x, c.y - r}, {c.x, c.y + r}, color, thickness);
+        }
+    }
+    ImGui::Render();
+}
+
+HudRect Hud::text_window(const char* id, const std::vector<HudLine>& lines, float x, float y,
+                         bool right_aligned) {
+    const ImVec2 size = text_size(lines);
+    ImGui::SetNextWindowPos({right_aligned ? std::max(0.0f, x - size.x) : x, y}, ImGuiCond_Always);
     ImGui::SetNextWindowSize(size, ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(m_options.background_alpha);
     constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                        ImGuiWindowFlags_NoSavedSettings |
                                        ImGuiWindowFlags_NoFocusOnAppearing |
                                        ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
-    if (ImGui::Begin("##inkwell-hud", nullptr, flags)) {
-        for (const HudLine& line : m_lines) {
+    HudRect rect;
+    if (ImGui::Begin(id, nullptr, flags)) {
+        for (const HudLine& line : lines) {
             ImGui::PushStyleColor(ImGuiCol_Text, color_of(line.kind));
             ImGui::TextUnformatted(line.text.c_str(), line.text.c_str() + line.text.size());
             ImGui::PopStyleColor();
         }
         const ImVec2 pos = ImGui::GetWindowPos();
         const ImVec2 actual = ImGui::GetWindowSize();
-        m_panel = {pos.x, pos.y, actual.x, actual.y};
+        rect = {pos.x, pos.y, actual.x, actual.y};
     }
     ImGui::End();
-    ImGui::Render();
+    return rect;
 }
 
 Result<void> Hud::ensure_capacity(FrameBuffers& frame, std::uint64_t vertex_bytes,

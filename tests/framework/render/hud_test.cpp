@@ -113,6 +113,90 @@ TEST_F(Hud, DisabledHudLeavesTheFrameAloneAndCompilesNothingMidRun) {
     EXPECT_EQ(device().pipelines_created(), pipelines) << "prepare() made every HUD pipeline";
 }
 
+std::vector<render::HudLine> app_lines() {
+    using K = render::HudLineKind;
+    return {{"crate (cel-rgb)", K::Heading},
+            {"> shades      4", K::Selected},
+            {"  dark floor  0.12", K::Normal},
+            {"F1: close", K::Unavailable}};
+}
+
+bool inside(const render::HudRect& r, std::uint32_t x, std::uint32_t y) {
+    return float(x) >= std::floor(r.x) && float(x) < std::ceil(r.x + r.width) &&
+           float(y) >= std::floor(r.y) && float(y) < std::ceil(r.y + r.height);
+}
+
+TEST_F(Hud, AnAppPanelTopRightAndACrosshairDrawWithTheStatisticsHidden) {
+    gpu::OffscreenPresenter presenter(device(), {1280, 720});
+    make_hud(presenter.format());
+    m_hud->set_figures(test::known_hud_figures());
+    auto without = frame(presenter, nullptr, true);
+    m_renderer->set_overlay(m_hud->overlay());
+    m_hud->enabled = false;
+    m_hud->set_panel(app_lines());
+    m_hud->crosshair = true;
+    auto with = frame(presenter, nullptr, true);
+    ASSERT_TRUE(without && with);
+
+    EXPECT_EQ(m_hud->panel().width, 0.0f) << "the statistics stay hidden";
+    const render::HudRect& p = m_hud->app_panel();
+    EXPECT_NEAR(p.x + p.width, 1280.0f - 10.0f, 1.0f) << "against the right margin";
+    EXPECT_NEAR(p.y, 10.0f, 1.0f);
+    EXPECT_GT(p.width, 100.0f);
+    EXPECT_LT(p.width, 640.0f);
+    EXPECT_GT(bright_pixels(*with, p, 180), 200u) << "its text";
+    // Every changed pixel is on the panel or on the cross at the centre.
+    const float arm = 6.0f * 1.5f + 3.0f; // HudOptions::font_scale 1.5, and the stroke
+    std::size_t panel = 0;
+    std::size_t cross = 0;
+    std::size_t elsewhere = 0;
+    for (std::uint32_t y = 0; y < with->height; ++y) {
+        for (std::uint32_t x = 0; x < with->width; ++x) {
+            const std::size_t i = (std::size_t{y} * with->width + x) * 4;
+            if (std::equal(&with->bytes[i], &with->bytes[i] + 4, &without->bytes[i])) {
+                continue;
+            }
+            if (inside(p, x, y)) {
+                ++panel;
+            } else if (std::abs(float(x) - 640.0f) <= arm && std::abs(float(y) - 360.0f) <= arm) {
+                ++cross;
+            } else {
+                ++elsewhere;
+            }
+        }
+    }
+    EXPECT_GT(double(panel), 0.9 * double(p.width) * double(p.height));
+    EXPECT_GT(cross, 40u) << "two strokes through the centre";
+    EXPECT_EQ(elsewhere, 0u);
+
+    // Without lines and cross, nothing at all.
+    m_hud->set_panel({});
+    m_hud->crosshair = false;
+    auto none = frame(presenter, nullptr, true);
+    ASSERT_TRUE(none);
+    EXPECT_EQ(diff(*none, *without).pixels, 0u);
+    EXPECT_EQ(m_hud->own_commands().draws, 0u);
+}
+
+TEST_F(Hud, TheAppPanelNeverCoversTheStatistics) {
+    for (const gpu::Extent size : {gpu::Extent{1920, 1080}, gpu::Extent{640, 480}}) {
+        gpu::OffscreenPresenter presenter(device(), size);
+        make_hud(presenter.format());
+        m_hud->set_figures(test::known_hud_figures());
+        m_hud->set_panel(app_lines());
+        m_renderer->set_overlay(m_hud->overlay());
+        ASSERT_TRUE(frame(presenter, nullptr, true));
+        const render::HudRect& a = m_hud->panel();
+        const render::HudRect& b = m_hud->app_panel();
+        ASSERT_GT(a.width, 0.0f);
+        ASSERT_GT(b.width, 0.0f);
+        const bool apart = a.x + a.width <= b.x || b.y >= a.y + a.height;
+        EXPECT_TRUE(apart) << size.width << "x" << size.height << ": side by side or below";
+        EXPECT_NEAR(b.x + b.width, float(size.width) - 10.0f, 1.0f);
+        m_renderer->set_overlay(nullptr);
+    }
+}
+
 TEST_F(Hud, PanelLooksTheSameOnSrgbOutputs) {
     gpu::OffscreenPresenter unorm(device(), {640, 360}, gpu::Format::RGBA8Unorm);
     gpu::OffscreenPresenter srgb(device(), {640, 360}, gpu::Format::RGBA8Srgb);

@@ -100,6 +100,10 @@ class App {
     /// not compile in the frame). Call after loading, before the first frame; again after
     /// loading more.
     Result<void> prepare();
+    /// Creates the pipelines of keys the world uses now that the last prewarm did not (after a
+    /// run-time change of a parameter that is a specialisation constant, such as cel shades);
+    /// compiles, so call it between frames, not every frame. Returns how many it created.
+    Result<std::uint64_t> prewarm();
     /// One frame. Returns false when the app should stop (window closed, quit requested).
     Result<bool> frame();
     /// Frames until frame() returns false, or `max_frames` frames when non-zero.

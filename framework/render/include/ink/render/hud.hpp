@@ -1,6 +1,7 @@
 #pragma once
 // Hud: the statistics overlay (FPS, frame time mean / p99, GPU ms per pass, command counts,
-// device and style), drawn by the renderer's overlay hook in window and headless frames alike.
+// device and style), drawn by the renderer's overlay hook in window and headless frames alike,
+// with an application's own text panel (top right) and a crosshair when asked for.
 // Dear ImGui lays the text out with its built-in font; the draw data goes through the neutral
 // gpu layer (no ImGui backend). Figures: docs/timing.md ("HUD").
 
@@ -53,7 +54,7 @@ struct HudFigures {
 [[nodiscard]] HudFigures hud_figures(const FrameProfiler& profiler);
 
 /// How a HUD line is coloured.
-enum class HudLineKind : std::uint8_t { Heading, Normal, Unavailable };
+enum class HudLineKind : std::uint8_t { Heading, Normal, Unavailable, Selected };
 
 /// One line of HUD text.
 struct HudLine {
@@ -105,14 +106,22 @@ class Hud {
     [[nodiscard]] OverlayFn overlay();
     /// Flips `enabled`; bind it to a key, e.g. `if (input.was_pressed(Key::F1)) hud.toggle();`.
     void toggle() { enabled = !enabled; }
+    /// An application's panel (e.g. a parameter editor), drawn at the top right while it has
+    /// lines, whether or not the statistics are `enabled`; empty hides it.
+    void set_panel(std::vector<HudLine> lines) { m_app_lines = std::move(lines); }
 
-    /// Whether record() draws (toggle with toggle(), e.g. on F1).
+    /// Whether record() draws the statistics (toggle with toggle(), e.g. on F1).
     bool enabled = true;
+    /// Whether record() draws a small cross at the centre of the output (what "the object
+    /// under the crosshair" means).
+    bool crosshair = false;
 
     /// The text shown now.
     [[nodiscard]] const std::vector<HudLine>& lines() const { return m_lines; }
-    /// The panel drawn by the last record() (empty before the first).
+    /// The statistics panel drawn by the last record() (empty before the first).
     [[nodiscard]] const HudRect& panel() const { return m_panel; }
+    /// The application's panel drawn by the last record() (empty when it has no lines).
+    [[nodiscard]] const HudRect& app_panel() const { return m_app_panel; }
     /// The HUD's own commands in the last record().
     [[nodiscard]] const gpu::CommandStats& own_commands() const { return m_own; }
     /// Output formats prepare() made a pipeline for.
@@ -131,6 +140,8 @@ class Hud {
     Result<void> ensure_capacity(FrameBuffers& frame, std::uint64_t vertex_bytes,
                                  std::uint64_t index_bytes);
     void layout(gpu::Extent extent);
+    HudRect text_window(const char* id, const std::vector<HudLine>& lines, float x, float y,
+                        bool right_aligned);
     void draw(gpu::CommandList& commands, gpu::Extent extent, gpu::PipelineId pipeline);
 
     gpu::Device& m_device;
@@ -143,7 +154,9 @@ class Hud {
     std::array<FrameBuffers, gpu::FRAMES_IN_FLIGHT> m_frames{};
     std::vector<std::string> m_styles;
     std::vector<HudLine> m_lines;
+    std::vector<HudLine> m_app_lines;
     HudRect m_panel;
+    HudRect m_app_panel;
     gpu::CommandStats m_own;
     bool m_warned_format = false;
 };
