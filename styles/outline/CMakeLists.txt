@@ -12,5 +12,6 @@ ink_target_warnings(ink_outline)
 ink_add_shaders(ink_outline_shaders SOURCES
     hull.vert
     hull.frag
+    edges.vert
     edges.frag)
 add_dependencies(ink_outline ink_outline_shaders)

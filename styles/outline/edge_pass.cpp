@@ -60,9 +60,12 @@ bool EdgePass::prepare(const ecs::World* world, render::FrameScene& frame) {
 }
 
 Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format output,
-                                           EdgeMethod method) {
+                                           EdgeMethod method, int radius) {
+    // Lines up to 2 px look at the 4 neighbours only (edges.frag WIDE = 0); Sobel's tap spacing
+    // is its own, so it has one pipeline.
+    const std::uint32_t wide = method == EdgeMethod::DepthNormal && radius > 1 ? 1u : 0u;
     const std::uint32_t key =
-        static_cast<std::uint32_t>(output) << 8 | static_cast<std::uint32_t>(method);
+        static_cast<std::uint32_t>(output) << 8 | static_cast<std::uint32_t>(method) << 1 | wide;
     for (const auto& [k, id] : m_pipelines) {
         if (k == key) {
             return id;
@@ -70,7 +73,7 @@ Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format outp
     }
     gpu::PipelineDesc d;
     d.name = "outline edges";
-    d.vertex_shader = "fullscreen.vert.spv";
+    d.vertex_shader = "edges.vert.spv";
     d.fragment_shader = "edges.frag.spv";
     d.vertex_layout = gpu::VertexLayout::None;
     d.cull = gpu::CullMode::None;
@@ -78,8 +81,8 @@ Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format outp
     d.depth_write = false;
     d.color_formats[0] = output;
     d.blend[0] = gpu::BlendMode::Alpha;
-    d.spec_constants = {{0, gpu::is_srgb(output) ? 1u : 0u},
-                        {1, static_cast<std::uint32_t>(method)}};
+    d.spec_constants = {
+        {0, gpu::is_srgb(output) ? 1u : 0u}, {1, static_cast<std::uint32_t>(method)}, {2, wide}};
     auto id = device.create_pipeline(d);
     if (!id) {
         return id.error();
@@ -89,8 +92,10 @@ Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format outp
 }
 
 Result<void> EdgePass::prewarm(render::PassPrewarm& ctx) {
-    for (const EdgeMethod method : {EdgeMethod::DepthNormal, EdgeMethod::Colour}) {
-        if (auto id = pipeline(ctx.device, ctx.output_format, method); !id) {
+    const std::pair<EdgeMethod, int> kinds[] = {
+        {EdgeMethod::DepthNormal, 1}, {EdgeMethod::DepthNormal, 2}, {EdgeMethod::Colour, 1}};
+    for (const auto& [method, radius] : kinds) {
+        if (auto id = pipeline(ctx.device, ctx.output_format, method, radius); !id) {
             return id.error();
         }
     }
@@ -100,7 +105,7 @@ Result<void> EdgePass::prewarm(render::PassPrewarm& ctx) {
 Result<void> EdgePass::record(render::PassContext& ctx) {
     // Prewarmed for the presenter's format; another output (a hand-built frame) compiles here,
     // once, as the composite does.
-    auto edges = pipeline(ctx.device, ctx.output_format, m_settings.method);
+    auto edges = pipeline(ctx.device, ctx.output_format, m_settings.method, m_radius);
     if (!edges) {
         return edges.error();
     }

@@ -24,7 +24,8 @@ class EdgePass final : public render::RenderPass {
     Result<void> record(render::PassContext& ctx) override;
 
   private:
-    Result<gpu::PipelineId> pipeline(gpu::Device& device, gpu::Format output, EdgeMethod method);
+    Result<gpu::PipelineId> pipeline(gpu::Device& device, gpu::Format output, EdgeMethod method,
+                                     int radius);
 
     std::vector<std::pair<std::uint32_t, gpu::PipelineId>> m_pipelines; ///< (format, method)
     EdgeSettings m_settings;
