@@ -85,6 +85,18 @@ std::string hex(const glm::vec3& c) {
     return fmt::format("#{:02X}{:02X}{:02X}", byte(c.r), byte(c.g), byte(c.b));
 }
 
+// A row that cycles an enum member of component C through `names` (static arrays).
+template <class C, class E, std::size_t N>
+Param enum_row(std::string label, E C::*member, const std::array<const char*, N>& names) {
+    return {std::move(label),
+            [member, &names](const ecs::World& w, ecs::Entity e) {
+                return std::string(names[static_cast<std::size_t>(value_of<C>(w, e).*member)]);
+            },
+            [member](ecs::World& w, ecs::Entity e, int s) {
+                return edit<C>(w, e, [&](C& p) { return cycle<E, N>(p.*member, s); });
+            }};
+}
+
 void quantize_params(std::vector<Param>& out) {
     out.push_back({"shades",
                    [](const ecs::World& w, ecs::Entity e) {
@@ -180,53 +192,13 @@ void hatch_params(std::vector<Param>& out) {
                            return changed;
                        });
                    }});
-    out.push_back(
-        {"coords",
-         [](const ecs::World& w, ecs::Entity e) {
-             return std::string(
-                 COORD_NAMES[static_cast<std::size_t>(value_of<HatchParams>(w, e).coords)]);
-         },
-         [](ecs::World& w, ecs::Entity e, int s) {
-             return edit<HatchParams>(w, e, [&](HatchParams& p) {
-                 return cycle<styles::HatchCoords, COORD_NAMES.size()>(p.coords, s);
-             });
-         }});
-    out.push_back(
-        {"blend",
-         [](const ecs::World& w, ecs::Entity e) {
-             return std::string(
-                 BLEND_NAMES[static_cast<std::size_t>(value_of<HatchParams>(w, e).blend)]);
-         },
-         [](ecs::World& w, ecs::Entity e, int s) {
-             return edit<HatchParams>(w, e, [&](HatchParams& p) {
-                 return cycle<styles::HatchBlend, BLEND_NAMES.size()>(p.blend, s);
-             });
-         }});
+    out.push_back(enum_row("coords", &HatchParams::coords, COORD_NAMES));
+    out.push_back(enum_row("blend", &HatchParams::blend, BLEND_NAMES));
 }
 
 void combined_params(std::vector<Param>& out) {
-    out.push_back(
-        {"cel model",
-         [](const ecs::World& w, ecs::Entity e) {
-             return std::string(
-                 MODEL_NAMES[static_cast<std::size_t>(value_of<CombinedParams>(w, e).cel)]);
-         },
-         [](ecs::World& w, ecs::Entity e, int s) {
-             return edit<CombinedParams>(w, e, [&](CombinedParams& p) {
-                 return cycle<styles::CelModel, MODEL_NAMES.size()>(p.cel, s);
-             });
-         }});
-    out.push_back(
-        {"order",
-         [](const ecs::World& w, ecs::Entity e) {
-             return std::string(
-                 ORDER_NAMES[static_cast<std::size_t>(value_of<CombinedParams>(w, e).order)]);
-         },
-         [](ecs::World& w, ecs::Entity e, int s) {
-             return edit<CombinedParams>(w, e, [&](CombinedParams& p) {
-                 return cycle<styles::CombineOrder, ORDER_NAMES.size()>(p.order, s);
-             });
-         }});
+    out.push_back(enum_row("cel model", &CombinedParams::cel, MODEL_NAMES));
+    out.push_back(enum_row("order", &CombinedParams::order, ORDER_NAMES));
 }
 
 // off -> hull -> edges -> both -> off; the Outline keeps its width and colour while off.
