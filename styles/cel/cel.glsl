@@ -34,7 +34,8 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         // values.
         vec3 lit = unlit ? base.rgb : base.rgb * (light.diffuse + light.specular) + emissive.rgb;
         vec3 encoded = srgb_encode(lit) * pre;
-        float dark_floor = objects[v_object].style[first].y;
+        // From the push constants when the cel data leads the style data (cel-rgb, cel-hsl).
+        float dark_floor = first == 0 ? draw.style.y : objects[v_object].style[first].y;
         if (CEL_MODE == CEL_RGB) {
             color = cel_rgb(encoded, srgb_encode(base.rgb), SHADES, dark_floor);
         } else {

@@ -13,6 +13,7 @@ layout(push_constant) uniform DrawConstants {
     vec4 uv_transform; // xy offset, zw scale
     uint object;       // index into objects[]
     float alpha_cutoff;
+    vec2 style;        // objects[object].style[0].xy: what a style reads most, once per draw
 } draw;
 
 #endif

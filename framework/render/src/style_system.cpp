@@ -94,6 +94,7 @@ DrawConstants draw_constants(const ObjectData& object, std::uint32_t index) {
     c.uv_transform = object.uv_transform;
     c.object = index;
     std::memcpy(&c.alpha_cutoff, &object.ids.z, sizeof(c.alpha_cutoff));
+    c.style = glm::vec2(object.style[0]);
     return c;
 }
 

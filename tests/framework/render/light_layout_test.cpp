@@ -84,6 +84,7 @@ TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
     o.uv_transform = {0.25f, 0.5f, 2.0f, 3.0f};
     const float cutoff = 0.3f;
     std::memcpy(&o.ids.z, &cutoff, sizeof(cutoff));
+    o.style[0] = {4.0f, 0.12f, 7.0f, 0.0f};
     const render::DrawConstants c = render::draw_constants(o, 7);
     EXPECT_EQ(c.model, o.model);
     EXPECT_EQ(c.base_color, o.base_color);
@@ -91,6 +92,7 @@ TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
     EXPECT_EQ(c.uv_transform, o.uv_transform);
     EXPECT_EQ(c.object, 7u);
     EXPECT_EQ(c.alpha_cutoff, cutoff);
+    EXPECT_EQ(c.style, glm::vec2(4.0f, 0.12f)) << "the style's two most-read values";
 }
 
 class LightLayoutGpu : public test::RenderTest {

@@ -38,6 +38,7 @@ struct PatternCase {
     std::string_view model; ///< style name
     int shades;
     float ambient;
+    float dark_floor = 0.12f; ///< CelParams::dark_floor (the default unless a case says)
 };
 
 std::ostream& operator<<(std::ostream& os, const PatternCase& c) {
@@ -48,7 +49,7 @@ test::CelLook style_of(const PatternCase& c) {
     test::CelLook s;
     s.style = c.model;
     s.params.shades = static_cast<std::uint8_t>(c.shades);
-    s.params.dark_floor = 0.12f;
+    s.params.dark_floor = c.dark_floor;
     if (c.model == "cel-bands") {
         s.params.bands = 4;
         s.params.thresholds = {0.3f, 0.6f, 0.85f, 1.0f};
@@ -261,27 +262,28 @@ TEST_P(CelPattern, EveryPixelMatchesTheCpuReferenceWithin2Of255) {
     test::save_test_image(to_image(expected), std::string("pattern_") + c.name + "_cpu");
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, CelPattern,
-                         ::testing::Values(PatternCase{"plain_lit", "plain", 4, 1.0f},
-                                           PatternCase{"rgb_n4_lit", "cel-rgb", 4, 1.0f},
-                                           PatternCase{"rgb_n4_dim", "cel-rgb", 4, 0.25f},
-                                           PatternCase{"rgb_n2_lit", "cel-rgb", 2, 1.0f},
-                                           PatternCase{"rgb_n7_mid", "cel-rgb", 7, 0.6f},
-                                           PatternCase{"rgb_n16_lit", "cel-rgb", 16, 1.0f},
-                                           PatternCase{"rgb_n3_dark_floor", "cel-rgb", 3, 0.05f},
-                                           PatternCase{"hsl_n4_lit", "cel-hsl", 4, 1.0f},
-                                           PatternCase{"hsl_n4_dim", "cel-hsl", 4, 0.25f},
-                                           PatternCase{"hsl_n2_lit", "cel-hsl", 2, 1.0f},
-                                           PatternCase{"hsl_n7_mid", "cel-hsl", 7, 0.6f},
-                                           PatternCase{"hsl_n16_lit", "cel-hsl", 16, 1.0f},
-                                           PatternCase{"hsl_n3_dark_floor", "cel-hsl", 3, 0.05f},
-                                           PatternCase{"bands_band0", "cel-bands", 4, 0.02f},
-                                           PatternCase{"bands_band1", "cel-bands", 4, 0.2f},
-                                           PatternCase{"bands_band2", "cel-bands", 4, 0.5f},
-                                           PatternCase{"bands_band3", "cel-bands", 4, 1.0f}),
-                         [](const ::testing::TestParamInfo<PatternCase>& p) {
-                             return std::string(p.param.name);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Models, CelPattern,
+    ::testing::Values(PatternCase{"plain_lit", "plain", 4, 1.0f},
+                      PatternCase{"rgb_n4_lit", "cel-rgb", 4, 1.0f},
+                      PatternCase{"rgb_n4_dim", "cel-rgb", 4, 0.25f},
+                      PatternCase{"rgb_n2_lit", "cel-rgb", 2, 1.0f},
+                      PatternCase{"rgb_n7_mid", "cel-rgb", 7, 0.6f},
+                      PatternCase{"rgb_n16_lit", "cel-rgb", 16, 1.0f},
+                      PatternCase{"rgb_n3_dark_floor", "cel-rgb", 3, 0.05f},
+                      PatternCase{"rgb_n3_floor_035", "cel-rgb", 3, 0.05f, 0.35f},
+                      PatternCase{"hsl_n4_lit", "cel-hsl", 4, 1.0f},
+                      PatternCase{"hsl_n4_dim", "cel-hsl", 4, 0.25f},
+                      PatternCase{"hsl_n2_lit", "cel-hsl", 2, 1.0f},
+                      PatternCase{"hsl_n7_mid", "cel-hsl", 7, 0.6f},
+                      PatternCase{"hsl_n16_lit", "cel-hsl", 16, 1.0f},
+                      PatternCase{"hsl_n3_dark_floor", "cel-hsl", 3, 0.05f},
+                      PatternCase{"hsl_n3_floor_035", "cel-hsl", 3, 0.05f, 0.35f},
+                      PatternCase{"bands_band0", "cel-bands", 4, 0.02f},
+                      PatternCase{"bands_band1", "cel-bands", 4, 0.2f},
+                      PatternCase{"bands_band2", "cel-bands", 4, 0.5f},
+                      PatternCase{"bands_band3", "cel-bands", 4, 1.0f}),
+    [](const ::testing::TestParamInfo<PatternCase>& p) { return std::string(p.param.name); });
 
 TEST(CelPatternSetup, BandIntensitiesAreClearOfThresholds) {
     // The band cases above pick one band each; make sure float noise cannot change it.

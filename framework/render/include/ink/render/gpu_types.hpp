@@ -62,7 +62,9 @@ struct DrawConstants {
     glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
     std::uint32_t object = 0; ///< index into the frame's ObjectData array
     float alpha_cutoff = 0.5f;
-    std::uint32_t pad[2]{};
+    /// ObjectData::style[0].xy: the two values a style reads most, per draw instead of per pixel
+    /// (a read of objects[] gathers per pixel on lavapipe).
+    glm::vec2 style{0.0f};
 };
 static_assert(sizeof(DrawConstants) == 128);
 
