@@ -10,7 +10,8 @@ const int CEL_HSL = 1;
 const int CEL_BANDS = 2;
 
 // The cel colour (display-referred) of a surface lit by `light` (surface_light(n); unused when
-// unlit). The style data starts at `first`: [first].y dark floor, [first + 1] thresholds,
+// unlit). The style data starts at `first`: [first].y dark floor (cel-bands alone: [0].xy its
+// first two thresholds), [first + 1] thresholds,
 // [first + 2 + band] band colours (write_cel_params). `pre` multiplies the quantizer's input:
 // 1 for cel itself, the TAM value when hatching comes before the cel quantizer.
 vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
@@ -23,7 +24,11 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         intensity *= pre;
         // One load from the storage buffer, indexed by the band (a local array indexed per
         // pixel would go to scratch memory).
-        int band = band_index(intensity, objects[v_object].style[first + 1], BANDS);
+        // Up to three bands the thresholds come from the push constants (cel-bands writes its
+        // first two at style[0].xy); four, or the combined style, read them from objects[].
+        vec4 thresholds = first == 0 && BANDS <= 3 ? vec4(draw.style, 1.0, 1.0)
+                                                  : objects[v_object].style[first + 1];
+        int band = band_index(intensity, thresholds, BANDS);
         color = srgb_encode(base.rgb) * objects[v_object].style[first + 2 + band].rgb;
         // Emission glows on top of the band. A select, not an if: lavapipe 22.3 recompiles a
         // shader whose branch depends on push constants alone at every push (docs/perf.md).

@@ -108,7 +108,14 @@ std::uint32_t CelStyle::default_bits() const {
 
 void CelStyle::write_object(const ecs::World& world, ecs::Entity e, render::StyleData& out) const {
     const CelParams* p = world.try_get<CelParams>(e);
-    write_cel_params(p != nullptr ? *p : CelParams{}, out);
+    const CelParams& params = p != nullptr ? *p : CelParams{};
+    write_cel_params(params, out);
+    if (m_mode == CelMode::Bands) {
+        // cel-bands reads no shades or dark floor: style[0].xy (the push constants' copy) hold
+        // its first two thresholds instead, all it needs up to three bands.
+        out[0].x = params.thresholds[0];
+        out[0].y = params.thresholds[1];
+    }
 }
 
 gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,

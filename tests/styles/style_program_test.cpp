@@ -125,7 +125,9 @@ TEST_F(StylePrograms, CelParamsFillTheStyleData) {
     p.band_colors = {glm::vec3(0.1f), glm::vec3(0.2f, 0.3f, 0.4f), glm::vec3(0.5f),
                      glm::vec3(1.0f)};
     const render::StyleData d = of("cel-bands", &p).second;
-    EXPECT_EQ(d[0], glm::vec4(5.0f, 0.2f, 4.0f, 0.0f));
+    EXPECT_EQ(d[0], glm::vec4(0.1f, 0.2f, 4.0f, 0.0f))
+        << "cel-bands: its first two thresholds where cel-rgb has shades and dark floor";
+    EXPECT_EQ(of("cel-rgb", &p).second[0], glm::vec4(5.0f, 0.2f, 4.0f, 0.0f));
     EXPECT_EQ(d[1], glm::vec4(0.1f, 0.2f, 0.3f, 1.0f));
     EXPECT_EQ(d[3], glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));
     EXPECT_EQ(d[6], glm::vec4(0.0f)) << "data past the cel block is left alone";
