@@ -18,7 +18,10 @@ constexpr std::uint8_t LAYOUTS[] = {0, render::TARGET_NORMAL,
 } // namespace
 
 render::TargetSet HullPass::reads() const {
-    return target_bit(Target::Color) | target_bit(Target::Depth);
+    // The colour is drawn over (loaded as an attachment), never sampled: the scene may draw
+    // straight into the output (FramePlan::direct_output) and the hull after it, which saves
+    // the composite's full-screen copy.
+    return target_bit(Target::Depth);
 }
 
 render::TargetSet HullPass::writes() const {

@@ -158,6 +158,8 @@ TEST_F(MaskTest, PassesAndTargetsOnlyForWhatVisibleObjectsAskFor) {
     EXPECT_FALSE(running("edges"));
     EXPECT_EQ(plan.scene_targets, 0u) << "the hull needs no normal or id target";
     EXPECT_TRUE(plan.depth_read) << "the hull is depth-tested against the scene";
+    EXPECT_EQ(plan.direct_output, direct_plain)
+        << "the hull draws over the scene colour without sampling it: no composite needed";
 
     m_app->world().patch<scene::Outline>(m_cube).method = scene::OutlineMethod::Both;
     const auto created = m_app->device().pipelines_created();
@@ -165,7 +167,7 @@ TEST_F(MaskTest, PassesAndTargetsOnlyForWhatVisibleObjectsAskFor) {
     EXPECT_TRUE(running("hull"));
     EXPECT_TRUE(running("edges"));
     EXPECT_EQ(plan.scene_targets, render::TARGET_NORMAL | render::TARGET_ID);
-    EXPECT_FALSE(plan.direct_output) << "the hull loads the scene colour";
+    EXPECT_EQ(plan.direct_output, direct_plain) << "nor with edges";
     m_app->world().patch<scene::Outline>(m_cube).method = scene::OutlineMethod::Edges;
     frame();
     EXPECT_TRUE(running("edges"));

@@ -34,8 +34,8 @@ TEST(OutlinePasses, ReadAndWriteWhatTheFramePlanNeeds) {
     const styles::EdgePass edges;
     EXPECT_EQ(hull.name(), "hull");
     EXPECT_EQ(edges.name(), "edges");
-    EXPECT_EQ(hull.reads(), target_bit(Target::Color) | target_bit(Target::Depth))
-        << "the hull loads colour and depth; it needs no normal or id target of its own";
+    EXPECT_EQ(hull.reads(), target_bit(Target::Depth))
+        << "the hull draws over the colour without sampling it and needs no normal or id target";
     EXPECT_NE(hull.writes() & target_bit(Target::Id), 0u) << "it writes ids like any object";
     EXPECT_EQ(edges.reads(), target_bit(Target::Normal) | target_bit(Target::Id))
         << "depth + normal edges do not sample the colour (the scene may draw into the output)";
