@@ -32,7 +32,7 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         color = srgb_encode(base.rgb) * objects[v_object].style[first + 2 + band].rgb;
         // Emission glows on top of the band. A select, not an if: lavapipe 22.3 recompiles a
         // shader whose branch depends on push constants alone at every push (docs/perf.md).
-        bool glow = !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
+        bool glow = EMISSIVE && !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
         color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;
     } else {
         // The same lit colour as plain.frag (surface_lit_color), then quantized on screen

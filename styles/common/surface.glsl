@@ -31,6 +31,9 @@ layout(constant_id = 12) const bool WRITE_ID = false;
 layout(constant_id = 13) const bool TEXTURED = false;
 // Specialisation constant 17: KHR_materials_unlit (the key's KEY_UNLIT): the base colour as is.
 layout(constant_id = 17) const bool UNLIT = false;
+// Specialisation constant 18: the material emits (the key's KEY_EMISSIVE). Styles that add a glow
+// (cel-bands, hatch) compute it only then: both sides of a select cost every pixel on lavapipe.
+layout(constant_id = 18) const bool EMISSIVE = false;
 
 // Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
 vec4 surface_base_color() {

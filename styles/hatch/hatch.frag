@@ -83,7 +83,7 @@ void main() {
     if (COMBINE == COMBINE_NONE) {
         color = srgb_encode(base.rgb) * tam;
         // A select, not an if: see cel.glsl.
-        bool glow = !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
+        bool glow = EMISSIVE && !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
         color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;
     } else if (COMBINE == COMBINE_CEL_THEN_HATCH) {
         color = cel_shade(base, emissive, light, 1.0, 1) * tam; // eq. 16

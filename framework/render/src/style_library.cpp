@@ -93,6 +93,9 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     if ((key.flags & KEY_UNLIT) != 0) {
         d.spec_constants.push_back({SPEC_UNLIT, 1u});
     }
+    if ((key.flags & KEY_EMISSIVE) != 0) {
+        d.spec_constants.push_back({SPEC_EMISSIVE, 1u});
+    }
     if (key.lights != LIGHTS_ANY) {
         d.spec_constants.push_back({SPEC_LIGHT_COUNT, (key.lights & 0xfu) - 1u});
         d.spec_constants.push_back({SPEC_LIGHT_TYPES, (key.lights >> 4) & 0xffffu});

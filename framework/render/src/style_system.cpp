@@ -116,6 +116,9 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
     if (material.data.unlit) {
         key.flags |= KEY_UNLIT;
     }
+    if (glm::any(glm::greaterThan(material.data.emissive, glm::vec3(0.0f)))) {
+        key.flags |= KEY_EMISSIVE;
+    }
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.
     if (glm::determinant(glm::mat3(world)) < 0.0f) {
         key.flags |= KEY_FRONT_CLOCKWISE;

@@ -95,6 +95,21 @@ TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
     EXPECT_EQ(c.style, glm::vec2(4.0f, 0.12f)) << "the style's two most-read values";
 }
 
+TEST(LightLayout, KeyFlagsSayWhetherTheMaterialEmitsOrIsUnlit) {
+    render::MaterialInfo material;
+    const render::MeshInfo mesh;
+    EXPECT_EQ(
+        render::object_key_flags(material, mesh, glm::mat4(1.0f)).flags & render::KEY_EMISSIVE, 0)
+        << "no emission: no glow computed";
+    material.data.emissive = {0.0f, 0.2f, 0.0f};
+    const render::PipelineKey glowing = render::object_key_flags(material, mesh, glm::mat4(1.0f));
+    EXPECT_NE(glowing.flags & render::KEY_EMISSIVE, 0);
+    EXPECT_EQ(glowing.flags & render::KEY_UNLIT, 0);
+    material.data.unlit = true;
+    EXPECT_NE(render::object_key_flags(material, mesh, glm::mat4(1.0f)).flags & render::KEY_UNLIT,
+              0);
+}
+
 class LightLayoutGpu : public test::RenderTest {
   protected:
     // Draws the torus lit by `lights` with the pipeline specialised on their layout, then with

@@ -478,6 +478,42 @@ TEST_F(HatchRender, TheTeapotWithoutUvsRendersHatchedWithNoSeam) {
                 z.pure, z.pure_px, z.blended, z.blended_px);
 }
 
+TEST_F(HatchRender, EmittingObjectsGlowInEveryStyle) {
+    // The same white sphere with and without a red emission (KEY_EMISSIVE, as object_key_flags
+    // sets it for an emitting material): every style shows it redder.
+    const auto mean_red_over_green = [&](const std::string& style, bool emits) {
+        render::DrawList draws;
+        add_styled_draw(
+            draws, style, [](ecs::World&, ecs::Entity) {}, m_sphere, m_renderer->default_material(),
+            1, glm::vec4(1.0f), glm::mat4(1.0f), render::OBJECT_HAS_UV,
+            emits ? render::KEY_EMISSIVE : 0);
+        if (emits) {
+            draws.objects.back().emissive = {0.4f, 0.0f, 0.0f, 0.0f};
+        }
+        const render::GpuLight lights[] = {test::ambient_only_light(0.3f)};
+        const test::SceneFrame f = render(draws, m_view, lights, {SIZE, SIZE});
+        double sum = 0.0;
+        std::size_t n = 0;
+        for (std::uint32_t y = 0; y < SIZE; ++y) {
+            for (std::uint32_t x = 0; x < SIZE; ++x) {
+                if (f.object(x, y) == 1) {
+                    const glm::vec4 c = f.color_at(x, y);
+                    sum += c.r - c.g;
+                    ++n;
+                }
+            }
+        }
+        return n > 0 ? sum / double(n) : 0.0;
+    };
+    for (const char* style : {"plain", "cel-rgb", "cel-hsl", "cel-bands", "hatch", "combined"}) {
+        const double dark = mean_red_over_green(style, false);
+        const double glowing = mean_red_over_green(style, true);
+        std::printf("[ %s ] red - green: %.3f without emission, %.3f with\n", style, dark, glowing);
+        EXPECT_NEAR(dark, 0.0, 0.02) << style << ": a white sphere under white light is grey";
+        EXPECT_GT(glowing, dark + 0.1) << style << ": the emission shows";
+    }
+}
+
 TEST_F(HatchRender, EachObjectDrawsFromItsOwnTam) {
     // (crosshatch shares its light tones with hatch: its cross strokes start at tone 3.)
     auto stipple = styles::add_tam(m_styles, "stipple");

@@ -142,6 +142,8 @@ inline constexpr std::uint32_t SPEC_LIGHT_TYPES = 15;
 inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
 /// Specialisation constant id of surface.glsl's UNLIT (KHR_materials_unlit material).
 inline constexpr std::uint32_t SPEC_UNLIT = 17;
+/// Specialisation constant id of surface.glsl's EMISSIVE (the material emits: KEY_EMISSIVE).
+inline constexpr std::uint32_t SPEC_EMISSIVE = 18;
 
 /// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
 /// depth, the targets the key's target bits name, the alpha-mask, texture, target-write and
