@@ -152,7 +152,8 @@ void panel_key(GameState& g, ecs::World& world, ScriptKey key) {
     }
 }
 
-// The panel on the HUD, redrawn every frame (the values change under it: keys 0-6, O).
+// The panel on the HUD. Its rows change only through keys (the panel's, 0-6, O), so it is
+// rebuilt after each view key, not every frame.
 void show_panel(GameState& g, ecs::World& world) {
     render::Hud* hud = g.app->hud();
     if (hud == nullptr) {
@@ -199,6 +200,7 @@ void view_key(GameState& g, ecs::World& world, ScriptKey key) {
     } else if (g.panel.is_open()) {
         panel_key(g, world, key);
     }
+    show_panel(g, world);
 }
 
 // The player's keys that change what is shown, and Esc; a window only.
@@ -275,7 +277,6 @@ void player_system(GameState& g, ecs::World& world) {
     t.translation =
         sim.scripted() ? sim.player().eye() : glm::mix(g.previous_eye, sim.player().eye(), alpha);
     t.rotation = sim.player().view_rotation();
-    show_panel(g, world);
 }
 
 ecs::Entity make_camera(ecs::World& world) {
