@@ -17,7 +17,8 @@
 namespace ink::bench {
 
 Result<std::unique_ptr<app::App>> make_floor_app(std::uint32_t width, std::uint32_t height,
-                                                 const std::string& style) {
+                                                 const std::string& style,
+                                                 const std::optional<scene::Outline>& outline) {
     app::AppOptions options;
     options.size = {width, height};
     options.pipeline_cache = "none";
@@ -54,6 +55,9 @@ Result<std::unique_ptr<app::App>> make_floor_app(std::uint32_t width, std::uint3
         world.emplace<scene::WorldTransform>(e);
         world.emplace<scene::Renderable>(e, scene::Renderable{*mesh, *mat, true});
         world.emplace<scene::Style>(e, scene::Style{*id});
+        if (outline) {
+            world.emplace<scene::Outline>(e, *outline);
+        }
     }
     // The floor's camera: on +Z looking at the grid's centre, far enough for 90% of the view.
     const float fovy = glm::radians(45.0f);

@@ -2,11 +2,12 @@
 // CSV row like the floor's (label,case,w,h,frames,median_ms,min_ms,mean_ms). Under callgrind
 // (`valgrind --tool=callgrind --instr-atstart=no`) only the measured frames are counted, as the
 // floor's floor_cg build does, so instruction counts of the two compare frame for frame.
-//   floor-frames [--w 1280] [--h 720] [--style plain] [--frames 60] [--warmup 10]
+//   floor-frames [--w 1280] [--h 720] [--style plain] [--outline none] [--frames 60] [--warmup 10]
 // scripts/bench-floor runs it beside the floor and prints the ratios.
 #include "bench_floor.hpp"
 
 #include <ink/core/malloc_tuning.hpp>
+#include <ink/styles/outline.hpp>
 
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
@@ -31,16 +32,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace {
 
 constexpr const char* USAGE =
-    "usage: floor-frames [--w 1..16384] [--h 1..16384] [--style NAME] [--frames 1..100000] "
-    "[--warmup 0..100000]\n"
+    "usage: floor-frames [--w 1..16384] [--h 1..16384] [--style NAME] "
+    "[--outline none|hull|edges|both] [--frames 1..100000] [--warmup 0..100000]\n"
     "Draws the floor's mesh case (6 UV spheres, one directional light) through the App and\n"
-    "prints label,case,w,h,frames,median_ms,min_ms,mean_ms,cpu_ms_per_frame.\n";
+    "prints label,case,w,h,frames,median_ms,min_ms,mean_ms,cpu_ms_per_frame. --outline gives\n"
+    "every sphere a 2 px black outline (default none, as the floor draws), to measure it.\n";
 
 // A whole decimal number in [lo, hi], or nothing (the caller reports the flag).
 bool parse_int(const std::string& text, long lo, long hi, long& out) {
@@ -62,6 +65,8 @@ int main(int argc, char** argv) {
     int frames = 60;
     int warmup = 10;
     std::string style = "plain";
+    std::string outline_name = "none";
+    std::optional<ink::scene::Outline> outline;
     for (int i = 1; i < argc; i += 2) {
         const std::string a = argv[i];
         if (a == "-h" || a == "--help") {
@@ -86,17 +91,26 @@ int main(int argc, char** argv) {
             warmup = static_cast<int>(n);
         } else if (a == "--style") {
             style = v;
+        } else if (a == "--outline") {
+            std::optional<ink::scene::OutlineMethod> method;
+            ok = ink::styles::parse_outline_method(v, method);
+            outline_name = v;
+            outline.reset();
+            if (method) {
+                outline = ink::scene::Outline{};
+                outline->method = *method;
+            }
         } else {
             std::fprintf(stderr, "floor-frames: unknown option %s\n%s", a.c_str(), USAGE);
             return 2;
         }
         if (!ok) {
-            std::fprintf(stderr, "floor-frames: %s %s: not a whole number in range\n%s", a.c_str(),
-                         v.c_str(), USAGE);
+            std::fprintf(stderr, "floor-frames: %s %s: not a valid value\n%s", a.c_str(), v.c_str(),
+                         USAGE);
             return 2;
         }
     }
-    auto app = ink::bench::make_floor_app(w, h, style);
+    auto app = ink::bench::make_floor_app(w, h, style, outline);
     if (!app) {
         std::fprintf(stderr, "floor-frames: %s\n", app.error().message.c_str());
         return 1;
@@ -135,7 +149,8 @@ int main(int argc, char** argv) {
     const double median =
         s.size() % 2 != 0 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
     std::printf("label,case,w,h,frames,median_ms,min_ms,mean_ms,cpu_ms_per_frame\n");
-    std::printf("inkwell,%s,%u,%u,%d,%.3f,%.3f,%.3f,%.3f\n", style.c_str(), w, h, frames, median,
+    const std::string label = outline ? style + "+" + outline_name : style;
+    std::printf("inkwell,%s,%u,%u,%d,%.3f,%.3f,%.3f,%.3f\n", label.c_str(), w, h, frames, median,
                 s.front(), mean, cpu_ms);
     return 0;
 }
