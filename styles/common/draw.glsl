@@ -4,8 +4,8 @@
 #define INK_DRAW_GLSL
 
 // Scene-pass draws: push constants mirroring render::DrawConstants, the ObjectData fields every
-// vertex or fragment reads. llvmpipe loads them once per draw; a read of objects[] gathers per
-// pixel, so shaders read objects[v_object] only for the rest (style data, ids, normal matrix).
+// vertex or fragment reads. Shaders read the rest of their object (style data, ids, normal
+// matrix) from draw_object.object (frame.glsl), never from objects[]: see there.
 layout(push_constant) uniform DrawConstants {
     mat4 model;
     vec4 base_color;

@@ -49,6 +49,14 @@ layout(set = 0, binding = 1, std430) readonly buffer Objects {
     ObjectData objects[];
 };
 
+// The draw's own ObjectData, bound per scene-pass draw (set 3 at the object's offset): what a
+// scene-pass fragment shader reads of its object. lavapipe reads a uniform block with one
+// branch-free gather per lane and component, a storage buffer lane by lane behind bounds checks:
+// about 3.5 times dearer per component (docs/perf.md).
+layout(set = 3, binding = 0, std140) uniform DrawObject {
+    ObjectData object;
+} draw_object;
+
 layout(set = 1, binding = 0) uniform sampler2D u_base_color;
 
 #endif

@@ -52,7 +52,7 @@ float hatch_tone(float x, vec4 h) {
     // matrix, so object position and normal come from the world ones without a varying.
     mat3 model = mat3(draw.model);
     vec3 origin = draw.model[3].xyz;
-    mat3 to_object = transpose(mat3(objects[v_object].normal_matrix)) * (scale * 0.25);
+    mat3 to_object = transpose(mat3(draw_object.object.normal_matrix)) * (scale * 0.25);
     vec3 p = to_object * (v_world_pos - origin);
     vec3 dx = to_object * dFdx(v_world_pos);
     vec3 dy = to_object * dFdy(v_world_pos);
@@ -77,7 +77,7 @@ void main() {
         light = surface_light(n);
         lightness = tam_light_lightness(light.diffuse + light.specular);
     }
-    vec4 h = objects[v_object].style[0];
+    vec4 h = draw_object.object.style[0];
     float tam = hatch_tone(tam_ladder(BLEND, lightness, h.z), h);
     vec3 color;
     if (COMBINE == COMBINE_NONE) {

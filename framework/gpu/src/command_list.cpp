@@ -33,8 +33,9 @@ void CommandList::reset(void* command_buffer) {
     m_cmd = command_buffer;
     DeviceImpl& d = m_device->impl();
     // All sets bound from the start; see DeviceImpl::default_sets.
+    const std::uint32_t zero = 0; // SET_OBJECT's dynamic offset
     vkCmdBindDescriptorSets(vk(m_cmd), VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout.get(), 0,
-                            3, d.default_sets.data(), 0, nullptr);
+                            SET_COUNT, d.default_sets.data(), 1, &zero);
     m_bound_pipeline = {};
     m_timestamps = 0;
     m_in_pass = false;
@@ -143,12 +144,14 @@ void CommandList::bind_pipeline(PipelineId pipeline) {
     ++m_stats.pipeline_binds;
 }
 
-void CommandList::bind_set(std::uint32_t slot, DescriptorSetId set) {
+void CommandList::bind_set(std::uint32_t slot, DescriptorSetId set, std::uint32_t dynamic_offset) {
     DeviceImpl& d = m_device->impl();
     VkDescriptorSet* s = d.sets.get(set);
     INK_CHECK(s != nullptr, "stale or invalid DescriptorSetId");
+    const bool dynamic = slot == SET_OBJECT;
+    INK_CHECK(dynamic || dynamic_offset == 0, "only SET_OBJECT takes a dynamic offset");
     vkCmdBindDescriptorSets(vk(m_cmd), VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout.get(),
-                            slot, 1, s, 0, nullptr);
+                            slot, 1, s, dynamic ? 1 : 0, dynamic ? &dynamic_offset : nullptr);
     ++m_stats.descriptor_binds;
 }
 
@@ -164,8 +167,10 @@ void CommandList::bind_transient_set(std::uint32_t slot, std::span<const SetWrit
     INK_VK_CHECK(vkAllocateDescriptorSets(d.device, &info, &set));
     ++d.frame().transient_sets;
     write_set(d, set, slot, writes);
+    const std::uint32_t zero = 0;
+    const bool dynamic = slot == SET_OBJECT;
     vkCmdBindDescriptorSets(vk(m_cmd), VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout.get(),
-                            slot, 1, &set, 0, nullptr);
+                            slot, 1, &set, dynamic ? 1 : 0, dynamic ? &zero : nullptr);
     ++m_stats.descriptor_binds;
 }
 

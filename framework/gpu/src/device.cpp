@@ -119,17 +119,21 @@ Result<void> DeviceImpl::create_layouts() {
                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sampler, sampler};
     const VkDescriptorType material_types[] = {sampler};
     const VkDescriptorType pass_types[] = {sampler, sampler, sampler, sampler};
+    const VkDescriptorType object_types[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
     INK_TRY(make(frame_types, set_layouts[SET_FRAME]));
     INK_TRY(make(material_types, set_layouts[SET_MATERIAL]));
     INK_TRY(make(pass_types, set_layouts[SET_PASS]));
+    INK_TRY(make(object_types, set_layouts[SET_OBJECT]));
 
-    VkDescriptorSetLayout raw[3] = {set_layouts[0].get(), set_layouts[1].get(),
-                                    set_layouts[2].get()};
+    std::array<VkDescriptorSetLayout, SET_COUNT> raw{};
+    for (std::uint32_t i = 0; i < SET_COUNT; ++i) {
+        raw[i] = set_layouts[i].get();
+    }
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                              PUSH_CONSTANT_BYTES};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = 3;
-    info.pSetLayouts = raw;
+    info.setLayoutCount = SET_COUNT;
+    info.pSetLayouts = raw.data();
     info.pushConstantRangeCount = 1;
     info.pPushConstantRanges = &push;
     VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -138,11 +142,12 @@ Result<void> DeviceImpl::create_layouts() {
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 256},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 256},
                                           {sampler, 8192}};
     VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
     pool.maxSets = 4096;
-    pool.poolSizeCount = 3;
+    pool.poolSizeCount = 4;
     pool.pPoolSizes = sizes;
     VkDescriptorPool raw_pool = VK_NULL_HANDLE;
     INK_VK_TRY(vkCreateDescriptorPool(device, &pool, nullptr, &raw_pool));
@@ -470,7 +475,15 @@ Result<SamplerId> Device::create_sampler(const SamplerDesc& desc) {
 
 namespace {
 
-constexpr std::uint32_t SET_BINDINGS[3] = {4, 1, 4};
+constexpr std::uint32_t SET_BINDINGS[SET_COUNT] = {4, 1, 4, 1};
+
+VkDescriptorType buffer_type(std::uint32_t slot, std::uint32_t binding) {
+    if (slot == SET_OBJECT) {
+        return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    }
+    return slot == SET_FRAME && binding == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
 
 void fill_writes(DeviceImpl& d, VkDescriptorSet set, std::span<const SetWrite> given,
                  std::vector<VkWriteDescriptorSet>& out, std::vector<VkDescriptorBufferInfo>& bufs,
@@ -484,7 +497,7 @@ void fill_writes(DeviceImpl& d, VkDescriptorSet set, std::span<const SetWrite> g
         }
         SetWrite w;
         w.binding = b;
-        if (slot == SET_FRAME && b == 0) {
+        if ((slot == SET_FRAME && b == 0) || slot == SET_OBJECT) {
             w.buffer = d.dummy_uniform;
         } else if (slot == SET_FRAME && b == 1) {
             w.buffer = d.dummy_storage;
@@ -505,9 +518,7 @@ void fill_writes(DeviceImpl& d, VkDescriptorSet set, std::span<const SetWrite> g
         if (w.buffer.valid()) {
             BufferSlot& b = d.buffer(w.buffer);
             bufs.push_back({b.buffer, w.offset, w.range == 0 ? VK_WHOLE_SIZE : w.range});
-            write.descriptorType = (slot == SET_FRAME && w.binding == 0)
-                                       ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                       : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            write.descriptorType = buffer_type(slot, w.binding);
             write.pBufferInfo = &bufs.back();
         } else {
             ImageSlot& i = d.image(w.image);
@@ -569,7 +580,9 @@ void Device::destroy(DescriptorSetId set) {
 }
 
 Result<void> DeviceImpl::create_defaults(Device& dev) {
-    auto ub = dev.create_buffer({256, BUFFER_UNIFORM, MemoryUsage::Upload, "dummy uniform"});
+    // Big enough for any uniform block a shader declares (SET_OBJECT's is 336 bytes).
+    auto ub = dev.create_buffer(
+        {DUMMY_UNIFORM_BYTES, BUFFER_UNIFORM, MemoryUsage::Upload, "dummy uniform"});
     auto sb = dev.create_buffer({256, BUFFER_STORAGE, MemoryUsage::Upload, "dummy storage"});
     auto img = dev.create_image({1, 1, 1, 1, Format::RGBA8Unorm, IMAGE_SAMPLED, "dummy image"});
     auto sampler = dev.create_sampler({});
@@ -580,12 +593,12 @@ Result<void> DeviceImpl::create_defaults(Device& dev) {
     dummy_storage = *sb;
     dummy_image = *img;
     dummy_sampler = *sampler;
-    std::memset(dev.mapped(dummy_uniform), 0, 256);
+    std::memset(dev.mapped(dummy_uniform), 0, DUMMY_UNIFORM_BYTES);
     std::memset(dev.mapped(dummy_storage), 0, 256);
     const std::byte white[4] = {std::byte{255}, std::byte{255}, std::byte{255}, std::byte{255}};
     INK_TRY(dev.write_image(dummy_image, white));
     INK_TRY(dev.flush_uploads());
-    for (std::uint32_t s = 0; s < 3; ++s) {
+    for (std::uint32_t s = 0; s < SET_COUNT; ++s) {
         auto set = dev.create_set(s, {});
         if (!set) {
             return set.error();
@@ -593,6 +606,11 @@ Result<void> DeviceImpl::create_defaults(Device& dev) {
         default_sets[s] = *sets.get(*set);
     }
     return {};
+}
+
+std::uint32_t Device::uniform_offset_alignment() const {
+    return static_cast<std::uint32_t>(
+        m_impl->context->properties().limits.minUniformBufferOffsetAlignment);
 }
 
 std::uint64_t Device::pipelines_created() const {

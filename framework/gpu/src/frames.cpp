@@ -63,10 +63,11 @@ Result<void> DeviceImpl::create_frames() {
 
         const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 64},
                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
+                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 16},
                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1024}};
         VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         dp.maxSets = 256;
-        dp.poolSizeCount = 3;
+        dp.poolSizeCount = 4;
         dp.pPoolSizes = sizes;
         VkDescriptorPool raw_dp = VK_NULL_HANDLE;
         INK_VK_TRY(vkCreateDescriptorPool(device, &dp, nullptr, &raw_dp));

@@ -38,6 +38,7 @@ Result<void> ScenePass::record(PassContext& ctx) {
             cmd.bind_index_buffer(m.indices, gpu::IndexType::U32);
             bound_mesh = item.mesh;
         }
+        ctx.bind_object(item.object);
         const DrawConstants constants =
             draw_constants(frame.draws.objects[item.object], item.object);
         cmd.push_constants(&constants, sizeof(constants));

@@ -86,6 +86,8 @@ Renderer::~Renderer() {
         }
         if (f.objects.valid()) {
             m_device.destroy(f.objects);
+            m_device.destroy(f.object_uniforms);
+            m_device.destroy(f.object_set);
         }
     }
     for (gpu::ImageId i : {m_targets.color, m_targets.normal, m_targets.id, m_targets.depth}) {
@@ -253,6 +255,8 @@ Result<void> Renderer::ensure_object_capacity(FrameBuffers& frame, std::size_t c
     }
     if (frame.objects.valid()) {
         m_device.destroy(frame.objects);
+        m_device.destroy(frame.object_uniforms);
+        m_device.destroy(frame.object_set);
     }
     const std::uint64_t capacity = std::max<std::uint64_t>(64, count + count / 2);
     auto sb = m_device.create_buffer(
@@ -261,8 +265,26 @@ Result<void> Renderer::ensure_object_capacity(FrameBuffers& frame, std::size_t c
         return sb.error();
     }
     frame.objects = *sb;
+    auto ub = m_device.create_buffer({capacity * object_stride(), gpu::BUFFER_UNIFORM,
+                                      gpu::MemoryUsage::Upload, "object uniforms"});
+    if (!ub) {
+        return ub.error();
+    }
+    frame.object_uniforms = *ub;
+    const gpu::SetWrite write =
+        gpu::SetWrite::of_buffer(0, frame.object_uniforms, 0, sizeof(ObjectData));
+    auto set = m_device.create_set(gpu::SET_OBJECT, std::span(&write, 1));
+    if (!set) {
+        return set.error();
+    }
+    frame.object_set = *set;
     frame.object_capacity = capacity;
     return {};
+}
+
+std::uint32_t Renderer::object_stride() const {
+    const std::uint32_t align = std::max<std::uint32_t>(1, m_device.uniform_offset_alignment());
+    return (static_cast<std::uint32_t>(sizeof(ObjectData)) + align - 1) / align * align;
 }
 
 std::size_t Renderer::scene_index() const {
@@ -436,6 +458,11 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameScene& frame, gp
     if (!frame.draws.objects.empty()) {
         std::memcpy(m_device.mapped(buffers.objects), frame.draws.objects.data(),
                     frame.draws.objects.size() * sizeof(ObjectData));
+        auto* uniforms = static_cast<std::byte*>(m_device.mapped(buffers.object_uniforms));
+        const std::uint32_t stride = object_stride();
+        for (std::size_t i = 0; i < frame.draws.objects.size(); ++i) {
+            std::memcpy(uniforms + i * stride, &frame.draws.objects[i], sizeof(ObjectData));
+        }
     }
 
     std::array<gpu::SetWrite, 2 + FRAME_TEXTURES> frame_set;
@@ -456,7 +483,9 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameScene& frame, gp
                     output,
                     m_device.image_format(output),
                     extent,
-                    std::span<const gpu::SetWrite>(frame_set.data(), writes)};
+                    std::span<const gpu::SetWrite>(frame_set.data(), writes),
+                    buffers.object_set,
+                    object_stride()};
     std::fill(m_pass_timestamps.begin(), m_pass_timestamps.end(), UINT32_MAX);
     for (std::size_t i = 0; i < m_passes.size(); ++i) {
         if (!frame.plan.active[i]) {

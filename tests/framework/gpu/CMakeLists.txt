@@ -9,6 +9,7 @@ ink_add_test(gpu_device_tests
     LABELS gpu
     TIMEOUT 300)
 ink_add_shaders(gpu_test_shaders SOURCES
-    shaders/test_fullscreen.vert shaders/test_color.frag shaders/test_texture.frag)
+    shaders/test_fullscreen.vert shaders/test_color.frag shaders/test_texture.frag
+    shaders/test_object.frag)
 add_dependencies(gpu_device_tests gpu_test_shaders)
 target_compile_options(gpu_device_tests PRIVATE -Wno-missing-field-initializers)

@@ -138,6 +138,56 @@ TEST_F(Device, ClearAndDrawReadBackExactColours) {
     EXPECT_EQ((std::array<int, 3>{right[0], right[1], right[2]}), (std::array<int, 3>{0, 0, 255}));
 }
 
+TEST_F(Device, ObjectSetsReadTheBlockAtEachDrawsDynamicOffset) {
+    // Two blocks, one alignment apart, in one buffer and one set: each half of the target is
+    // drawn with the set bound at another offset and shows that block's colour.
+    const std::uint32_t stride = std::max<std::uint32_t>(16, device().uniform_offset_alignment());
+    auto buffer =
+        device().create_buffer({2 * stride, BUFFER_UNIFORM, MemoryUsage::Upload, "objects"});
+    ASSERT_TRUE(buffer);
+    const float colors[2][4] = {{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f, 1.0f}};
+    auto* mapped = static_cast<std::byte*>(device().mapped(*buffer));
+    std::memcpy(mapped, colors[0], sizeof(colors[0]));
+    std::memcpy(mapped + stride, colors[1], sizeof(colors[1]));
+    const SetWrite write = SetWrite::of_buffer(0, *buffer, 0, sizeof(colors[0]));
+    auto set = device().create_set(SET_OBJECT, std::span(&write, 1));
+    ASSERT_TRUE(set);
+    ImageId target = make_target(64, 32);
+    PipelineId pipe = fullscreen("test_object.frag.spv");
+    auto cmd = device().begin_frame();
+    ASSERT_TRUE(cmd);
+    for (std::uint32_t half = 0; half < 2; ++half) {
+        PassDesc pass;
+        pass.colors[0] = {target, half == 0 ? LoadOp::Clear : LoadOp::Load};
+        pass.color_count = 1;
+        (*cmd)->begin_pass(pass);
+        (*cmd)->bind_pipeline(pipe);
+        (*cmd)->set_scissor(static_cast<std::int32_t>(half * 32), 0, 32, 32);
+        (*cmd)->bind_set(SET_OBJECT, *set, half * stride);
+        (*cmd)->draw(3);
+        (*cmd)->end_pass();
+    }
+    ASSERT_TRUE(device().submit_frame());
+    auto pixels = read_image(device(), target);
+    ASSERT_TRUE(pixels);
+    const std::uint8_t* left = &pixels->bytes[(10 * 64 + 5) * 4];
+    const std::uint8_t* right = &pixels->bytes[(10 * 64 + 50) * 4];
+    EXPECT_EQ((std::array<int, 3>{left[0], left[1], left[2]}), (std::array<int, 3>{255, 0, 0}));
+    EXPECT_EQ((std::array<int, 3>{right[0], right[1], right[2]}), (std::array<int, 3>{0, 255, 0}));
+    device().destroy(*set);
+    device().destroy(*buffer);
+}
+
+TEST_F(Device, OnlyTheObjectSlotTakesADynamicOffset) {
+    auto material = device().create_set(SET_MATERIAL, {});
+    ASSERT_TRUE(material);
+    auto cmd = device().begin_frame();
+    ASSERT_TRUE(cmd);
+    EXPECT_DEATH((*cmd)->bind_set(SET_MATERIAL, *material, 16), "only SET_OBJECT");
+    ASSERT_TRUE(device().submit_frame());
+    device().destroy(*material);
+}
+
 TEST_F(Device, UploadsTextureWithMipChain) {
     const std::uint32_t size = 16;
     auto tex = device().create_image({size, size, 1, 0, Format::RGBA8Unorm, IMAGE_SAMPLED, "tex"});

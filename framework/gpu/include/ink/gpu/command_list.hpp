@@ -70,7 +70,15 @@ enum SetSlot : std::uint32_t {
     SET_FRAME = 0,    ///< b0 frame uniform, b1 object storage buffer, b2-b3 global textures
     SET_MATERIAL = 1, ///< b0 base colour texture
     SET_PASS = 2,     ///< b0-b3 pass inputs (previous passes' targets)
+    /// b0 one object's data: a uniform block at a per-draw dynamic offset (bind_set's
+    /// `dynamic_offset`). On lavapipe a fragment shader reads a uniform block with a branch-free
+    /// gather per lane, a storage buffer with a bounds-checked load per lane: several times
+    /// dearer.
+    SET_OBJECT = 3,
 };
+
+/// Number of descriptor set slots.
+inline constexpr std::uint32_t SET_COUNT = 4;
 
 /// Size of the push-constant block visible to both stages.
 inline constexpr std::uint32_t PUSH_CONSTANT_BYTES = 128;
@@ -104,8 +112,10 @@ class CommandList {
 
     /// Binds a pipeline (skipped when it is already bound).
     void bind_pipeline(PipelineId pipeline);
-    /// Binds a persistent descriptor set at `slot`.
-    void bind_set(std::uint32_t slot, DescriptorSetId set);
+    /// Binds a persistent descriptor set at `slot`. `dynamic_offset` (bytes, a multiple of
+    /// Device::uniform_offset_alignment()) places SET_OBJECT's uniform block; other slots have
+    /// no dynamic binding and take 0.
+    void bind_set(std::uint32_t slot, DescriptorSetId set, std::uint32_t dynamic_offset = 0);
     /// Allocates a set from this frame's pool, writes it and binds it at `slot`.
     void bind_transient_set(std::uint32_t slot, std::span<const SetWrite> writes);
     /// Pushes constants visible to the vertex and fragment stages.

@@ -84,6 +84,8 @@ class Device {
     ~Device();
 
     [[nodiscard]] DeviceInfo info() const;
+    /// minUniformBufferOffsetAlignment: what a SET_OBJECT dynamic offset is a multiple of.
+    [[nodiscard]] std::uint32_t uniform_offset_alignment() const;
     /// Validation warnings + errors seen so far (0 when validation is off).
     [[nodiscard]] std::uint32_t validation_messages() const;
     [[nodiscard]] bool validation_enabled() const;

@@ -61,9 +61,16 @@ struct PassContext {
     gpu::Extent extent;
     /// Descriptor writes of set 0 (frame uniforms + object data); bind with bind_frame_set().
     std::span<const gpu::SetWrite> frame_set;
+    /// Set 3: the frame's ObjectData as uniform blocks, `object_stride` bytes apart.
+    gpu::DescriptorSetId object_set;
+    std::uint32_t object_stride = 0;
 
     /// Binds set 0 (FrameUniforms, ObjectData[]) for draws of scene objects.
     void bind_frame_set() const { cmd.bind_transient_set(gpu::SET_FRAME, frame_set); }
+    /// Binds set 3 at the frame's ObjectData `index` (what the scene shaders' `object` reads).
+    void bind_object(std::uint32_t index) const {
+        cmd.bind_set(gpu::SET_OBJECT, object_set, index * object_stride);
+    }
 };
 
 /// What a pass prewarms with at load.

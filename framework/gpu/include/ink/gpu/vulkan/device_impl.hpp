@@ -125,6 +125,9 @@ struct FrameSlot {
 /// Timestamp queries per frame.
 inline constexpr std::uint32_t MAX_TIMESTAMPS = 64;
 
+/// Size of the zeroed buffer behind unwritten uniform bindings.
+inline constexpr std::uint64_t DUMMY_UNIFORM_BYTES = 512;
+
 struct DeviceImpl {
     std::unique_ptr<Context> context;
     std::unique_ptr<DeviceAllocator> allocator;
@@ -140,7 +143,7 @@ struct DeviceImpl {
     std::uint64_t pipelines_created = 0;
 
     // One global layout keeps every descriptor set compatible with every pipeline.
-    std::array<OwnedDescriptorSetLayout, 3> set_layouts;
+    std::array<OwnedDescriptorSetLayout, SET_COUNT> set_layouts;
     OwnedPipelineLayout pipeline_layout;
     OwnedDescriptorPool persistent_pool;
     OwnedPipelineCache pipeline_cache;
@@ -154,14 +157,14 @@ struct DeviceImpl {
     std::unique_ptr<CommandList> command_list;
     std::optional<CompletedTimestamps> completed_timestamps;
 
-    // Every binding of every set is always written and all three sets are always bound:
+    // Every binding of every set is always written and all SET_COUNT sets are always bound:
     // lavapipe reads every descriptor of the layout at draw time, so unwritten bindings crash
     // it. Missing bindings get these stand-ins (white 1x1 texture, zeroed buffers).
-    BufferId dummy_uniform;
+    BufferId dummy_uniform; // DUMMY_UNIFORM_BYTES
     BufferId dummy_storage;
     ImageId dummy_image;
     SamplerId dummy_sampler;
-    std::array<VkDescriptorSet, 3> default_sets{};
+    std::array<VkDescriptorSet, SET_COUNT> default_sets{};
 
     // Deferred destruction, typed lists (Granite style).
     RetireList<BufferSlot> retired_buffers;
