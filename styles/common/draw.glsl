@@ -11,7 +11,7 @@ layout(push_constant) uniform DrawConstants {
     vec4 base_color;
     vec4 emissive;     // w = 1 for unlit
     vec4 uv_transform; // xy offset, zw scale
-    uint object;       // index into objects[]
+    uint id;           // the id-target value: ObjectData index + 1, tag (render::id_target_value)
     float alpha_cutoff;
     vec2 style;        // objects[object].style[0].xy: what a style reads most, once per draw
 } draw;

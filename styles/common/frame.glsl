@@ -45,6 +45,11 @@ struct ObjectData {
 #define INK_OUTLINE_EDGES 2u
 #define INK_OUTLINE_WORLD 4u
 
+// The id target: ObjectData index + 1 (0 background) in the low INK_ID_OBJECT_BITS, the object's
+// tag (the top bits of ids.w, set by a pass: render::ID_TAG_BITS) above them.
+#define INK_ID_OBJECT_BITS 22u
+#define INK_ID_OBJECT_MASK 0x3FFFFFu
+
 layout(set = 0, binding = 1, std430) readonly buffer Objects {
     ObjectData objects[];
 };
@@ -52,10 +57,13 @@ layout(set = 0, binding = 1, std430) readonly buffer Objects {
 // The draw's own ObjectData, bound per scene-pass draw (set 3 at the object's offset): what a
 // scene-pass fragment shader reads of its object. lavapipe reads a uniform block with one
 // branch-free gather per lane and component, a storage buffer lane by lane behind bounds checks:
-// about 3.5 times dearer per component (docs/perf.md).
+// about 3.5 times dearer per component (docs/perf.md). A full-screen pass that binds its own
+// block there defines INK_OWN_SET_3 first.
+#ifndef INK_OWN_SET_3
 layout(set = 3, binding = 0, std140) uniform DrawObject {
     ObjectData object;
 } draw_object;
+#endif
 
 layout(set = 1, binding = 0) uniform sampler2D u_base_color;
 

@@ -9,14 +9,11 @@ layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_world_normal;
 layout(location = 2) in vec3 v_view_normal;
 layout(location = 3) in vec2 v_uv;
-// The object's index into objects[]: a push constant, uniform over a draw, so llvmpipe loads the
-// object's fields once per draw instead of gathering them per pixel from a flat varying.
-#define v_object (draw.object)
 layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
-layout(location = 2) out uint o_id;      // ObjectData index + 1 (0 = background)
+layout(location = 2) out uint o_id;      // ObjectData index + 1 and tag (frame.glsl INK_ID_*)
 
 // Specialisation constant 10: alpha-tested material (glTF alphaMode MASK): fragments whose
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
@@ -56,7 +53,7 @@ void write_gbuffer(vec3 n) {
         o_normal = vec4(normalize(mat3(frame.view) * n), -view_pos.z);
     }
     if (WRITE_ID) {
-        o_id = v_object + 1u; // the frame's object (ObjectData index) + 1; 0 = background
+        o_id = draw.id; // ObjectData index + 1 and the object's tag (frame.glsl); 0 = background
     }
 }
 

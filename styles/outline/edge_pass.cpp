@@ -42,21 +42,71 @@ render::TargetSet EdgePass::writes() const {
     return target_bit(Target::Output);
 }
 
+EdgePass::~EdgePass() {
+    if (m_device == nullptr) {
+        return;
+    }
+    for (std::size_t i = 0; i < m_tables.size(); ++i) {
+        if (m_tables[i].valid()) {
+            m_device->destroy(m_table_sets[i]);
+            m_device->destroy(m_tables[i]);
+        }
+    }
+}
+
 bool EdgePass::prepare(const ecs::World* world, render::FrameScene& frame) {
     const EdgeSettings* settings = world != nullptr ? world->try_resource<EdgeSettings>() : nullptr;
     m_settings = settings != nullptr ? *settings : EdgeSettings{};
-    bool any = false;
     m_radius = 1;
-    for (const render::ObjectData& o : frame.draws.objects) {
+    m_looks.clear();
+    for (render::ObjectData& o : frame.draws.objects) {
         if ((o.ids.w & render::OUTLINE_EDGES) == 0) {
+            o.ids.w = render::with_id_tag(o.ids.w, 0);
             continue;
         }
-        any = true;
+        const bool world_units = (o.ids.w & render::OUTLINE_WORLD) != 0;
         // A width in world units is known in pixels only per pixel: take the widest.
-        const float width = (o.ids.w & render::OUTLINE_WORLD) != 0 ? MAX_EDGE_WIDTH : o.outline.w;
-        m_radius = std::max(m_radius, tap_radius(width));
+        m_radius = std::max(m_radius, tap_radius(world_units ? MAX_EDGE_WIDTH : o.outline.w));
+        // The edge pass reads the look from the id target's tag, not from objects[]: on
+        // lavapipe a storage-buffer read per pixel and neighbour cost it a tenth of its frame.
+        const glm::vec4 look(glm::vec3(o.outline), world_units ? -o.outline.w : o.outline.w);
+        auto it = std::find(m_looks.begin(), m_looks.end(), look);
+        if (it == m_looks.end() && m_looks.size() < MAX_EDGE_LOOKS) {
+            it = m_looks.insert(m_looks.end(), look);
+        } else if (it == m_looks.end()) {
+            it = m_looks.end() - 1;
+        }
+        const auto tag = static_cast<std::uint32_t>(it - m_looks.begin()) + 1;
+        o.ids.w = render::with_id_tag(o.ids.w, tag);
     }
-    return any;
+    return !m_looks.empty();
+}
+
+Result<gpu::DescriptorSetId> EdgePass::upload_looks(gpu::Device& device) {
+    INK_CHECK(m_device == nullptr || m_device == &device, "EdgePass: one device only");
+    m_device = &device;
+    const std::uint32_t slot = device.frame_slot();
+    constexpr std::uint64_t bytes = (MAX_EDGE_LOOKS + 1) * sizeof(glm::vec4);
+    if (!m_tables[slot].valid()) {
+        auto buffer = device.create_buffer(
+            {bytes, gpu::BUFFER_UNIFORM, gpu::MemoryUsage::Upload, "edge looks"});
+        if (!buffer) {
+            return buffer.error();
+        }
+        const gpu::SetWrite write = gpu::SetWrite::of_buffer(0, *buffer, 0, bytes);
+        auto set = device.create_set(gpu::SET_OBJECT, std::span(&write, 1));
+        if (!set) {
+            device.destroy(*buffer);
+            return set.error();
+        }
+        m_tables[slot] = *buffer;
+        m_table_sets[slot] = *set;
+    }
+    // Entry 0 is tag 0 (no edges), never read.
+    auto* table = static_cast<glm::vec4*>(device.mapped(m_tables[slot]));
+    table[0] = glm::vec4(0.0f);
+    std::copy(m_looks.begin(), m_looks.end(), table + 1);
+    return m_table_sets[slot];
 }
 
 Result<gpu::PipelineId> EdgePass::pipeline(gpu::Device& device, gpu::Format output,
@@ -129,6 +179,11 @@ Result<void> EdgePass::record(render::PassContext& ctx) {
                                     gpu::SetWrite::of_image(1, ctx.targets.normal, point),
                                     gpu::SetWrite::of_image(2, ctx.targets.id, point)};
     cmd.bind_transient_set(gpu::SET_PASS, writes);
+    auto looks = upload_looks(ctx.device);
+    if (!looks) {
+        return looks.error();
+    }
+    cmd.bind_set(gpu::SET_OBJECT, *looks);
     const EdgeConstants constants{
         m_settings.depth_threshold,
         std::cos(glm::radians(std::clamp(m_settings.crease_degrees, 0.0f, 180.0f))),

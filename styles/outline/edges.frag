@@ -2,16 +2,19 @@
 #extension GL_GOOGLE_include_directive : require
 // Edges: lines found in the scene targets, blended over the output, for objects that ask for
 // them. Inputs: set 2 binding 0 the scene colour (display-referred), 1 the normal target (view
-// normal xyz, view depth w), 2 the id target (ObjectData index + 1, 0 = background);
-// objects[].outline (rgb colour, w width) and ids.w (INK_OUTLINE_EDGES, INK_OUTLINE_WORLD);
-// the per-frame values as edges.vert's flat varyings. Specialisation constants: 0 OUTPUT_SRGB
+// normal xyz, view depth w), 2 the id target (ObjectData index + 1, 0 = background, and above
+// it the object's tag: its line look, 0 for an object without edges); set 3 the looks by tag
+// (EdgePass::looks: rgb colour, w width, negative in world units); the per-frame values as
+// edges.vert's flat varyings. Specialisation constants: 0 OUTPUT_SRGB
 // (the output encodes on write, so the display-referred line colour is decoded first), 1 METHOD
 // (0 depth + normal, 1 Sobel on the colour image), 2 WIDE (0: lines up to 2 px, the 4
 // neighbours only; 1: every tap within v_radius).
 //
 // lavapipe runs both sides of every branch (as masks) and reads buffers with a gather per lane,
 // so the shader is written for that: one set of taps serves object and background pixels, the
-// tap radius is a pipeline choice, and nothing per frame is read from a buffer here.
+// tap radius is a pipeline choice, nothing per frame is read from a buffer here, and whether a
+// pixel's object has edges is in its id, so only a line's look is read, from a uniform block.
+#define INK_OWN_SET_3
 #include "frame.glsl"
 #include "color.glsl"
 
@@ -22,6 +25,9 @@ layout(constant_id = 2) const uint WIDE = 0;
 layout(set = 2, binding = 0) uniform sampler2D u_color;
 layout(set = 2, binding = 1) uniform sampler2D u_normal;
 layout(set = 2, binding = 2) uniform usampler2D u_id;
+layout(set = 3, binding = 0, std140) uniform EdgeLooks {
+    vec4 looks[1024]; // by tag (render::ID_TAG_MAX + 1)
+} edge_looks;
 
 layout(location = 0) in vec3 v_origin;
 layout(location = 1) in vec3 v_direction;
@@ -36,13 +42,17 @@ ivec2 g_p;
 ivec2 g_last;
 
 bool wants_edges(uint id) {
-    return id != 0u && (objects[id - 1u].ids.w & INK_OUTLINE_EDGES) != 0u;
+    return (id >> INK_ID_OBJECT_BITS) != 0u;
 }
 
-// The object's line width in pixels at a pixel of that view depth.
-float line_width(uint id, float view_depth) {
-    float w = objects[id - 1u].outline.w;
-    if ((objects[id - 1u].ids.w & INK_OUTLINE_WORLD) != 0u) {
+vec4 look(uint id) {
+    return edge_looks.looks[id >> INK_ID_OBJECT_BITS];
+}
+
+// The line width in pixels of look `l` at a pixel of that view depth.
+float line_width(vec4 l, float view_depth) {
+    float w = abs(l.w);
+    if (l.w < 0.0) { // world units
         w *= v_world.y != 0.0 ? v_world.x / max(view_depth, 1e-6) : v_world.x;
     }
     return min(w, v_limits.w);
@@ -105,13 +115,15 @@ vec4 narrow_line(Centre c, float depth_c) {
     if (line_id == 0u || (c.id != 0u && !any)) {
         return vec4(0.0);
     }
-    float h = 0.5 * line_width(line_id, c.id != 0u ? depth_c : owner_depth);
-    return vec4(objects[line_id - 1u].outline.rgb, clamp(h, 0.0, 1.0));
+    vec4 l = look(line_id);
+    float h = 0.5 * line_width(l, c.id != 0u ? depth_c : owner_depth);
+    return vec4(l.rgb, clamp(h, 0.0, 1.0));
 }
 
 // Wider lines: every tap within v_radius.
 vec4 wide_object_line(Centre c, float depth_c) {
-    float h = 0.5 * line_width(c.id, depth_c);
+    vec4 l = look(c.id);
+    float h = 0.5 * line_width(l, depth_c);
     float best = 0.0;
     for (int y = -v_radius; y <= v_radius; ++y) {
         for (int x = -v_radius; x <= v_radius; ++x) {
@@ -124,7 +136,7 @@ vec4 wide_object_line(Centre c, float depth_c) {
             }
         }
     }
-    return vec4(objects[c.id - 1u].outline.rgb, best);
+    return vec4(l.rgb, best);
 }
 
 // A background pixel: the outer half of the silhouette line of a neighbouring object with edges.
@@ -143,7 +155,7 @@ vec4 wide_background_line() {
             if (!wants_edges(id_q)) {
                 continue;
             }
-            float h = 0.5 * line_width(id_q, texelFetch(u_normal, q, 0).w);
+            float h = 0.5 * line_width(look(id_q), texelFetch(u_normal, q, 0).w);
             float coverage = clamp(h + 1.0 - dist, 0.0, 1.0);
             if (coverage > best) {
                 best = coverage;
@@ -151,7 +163,7 @@ vec4 wide_background_line() {
             }
         }
     }
-    return vec4(owner_best != 0u ? objects[owner_best - 1u].outline.rgb : vec3(0.0), best);
+    return vec4(look(owner_best).rgb, best); // tag 0's entry is zero
 }
 
 vec4 depth_normal_line(uint id_c) {
@@ -191,7 +203,8 @@ vec4 colour_line(uint id_c) {
             return vec4(0.0);
         }
     }
-    float w = line_width(owner, texelFetch(u_normal, at, 0).w);
+    vec4 owner_look = look(owner);
+    float w = line_width(owner_look, texelFetch(u_normal, at, 0).w);
     int k = max(1, int(round(0.5 * w)));
     float l[9];
     for (int j = 0; j < 3; ++j) {
@@ -206,7 +219,7 @@ vec4 colour_line(uint id_c) {
     if (magnitude <= v_limits.z) {
         return vec4(0.0);
     }
-    return vec4(objects[owner - 1u].outline.rgb, clamp(w / (2.0 * float(k)), 0.0, 1.0));
+    return vec4(owner_look.rgb, clamp(w / (2.0 * float(k)), 0.0, 1.0));
 }
 
 void main() {

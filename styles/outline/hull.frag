@@ -9,6 +9,7 @@
 layout(location = 0) in vec3 v_view_normal;
 layout(location = 1) in float v_view_depth;
 layout(location = 2) flat in uint v_object;
+layout(location = 3) flat in uint v_id;
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal;
@@ -23,6 +24,6 @@ void main() {
         o_normal = vec4(normalize(v_view_normal), v_view_depth);
     }
     if (WRITE_ID) {
-        o_id = v_object + 1u;
+        o_id = v_id;
     }
 }

@@ -92,7 +92,7 @@ DrawConstants draw_constants(const ObjectData& object, std::uint32_t index) {
     c.base_color = object.base_color;
     c.emissive = object.emissive;
     c.uv_transform = object.uv_transform;
-    c.object = index;
+    c.id = id_target_value(index, object.ids.w);
     std::memcpy(&c.alpha_cutoff, &object.ids.z, sizeof(c.alpha_cutoff));
     c.style = glm::vec2(object.style[0]);
     return c;

@@ -63,8 +63,10 @@ class AppTest : public ::testing::Test {
     }
 
     /// The entity index + 1 drawn at an id-target value (0 stays 0): the id target holds the
-    /// frame's ObjectData index + 1, and that object's ids.x names the entity.
-    std::uint32_t entity_id(std::uint32_t id) {
+    /// frame's ObjectData index + 1 (and a tag above it), and that object's ids.x names the
+    /// entity.
+    std::uint32_t entity_id(std::uint32_t value) {
+        const std::uint32_t id = render::id_target_object(value);
         const auto& objects = m_app->world().resource<render::FrameScene>().draws.objects;
         EXPECT_LE(id, objects.size());
         return id == 0 || id > objects.size() ? 0u : objects[id - 1].ids.x;

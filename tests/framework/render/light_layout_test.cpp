@@ -90,7 +90,10 @@ TEST(LightLayout, DrawConstantsCarryTheObjectsPerDrawFields) {
     EXPECT_EQ(c.base_color, o.base_color);
     EXPECT_EQ(c.emissive, o.emissive);
     EXPECT_EQ(c.uv_transform, o.uv_transform);
-    EXPECT_EQ(c.object, 7u);
+    EXPECT_EQ(c.id, 8u) << "the id target's value: the index + 1, no tag";
+    o.ids.w = render::with_id_tag(render::OUTLINE_EDGES, 5);
+    EXPECT_EQ(render::draw_constants(o, 7).id, 8u | (5u << render::ID_OBJECT_BITS))
+        << "and the object's tag above it";
     EXPECT_EQ(c.alpha_cutoff, cutoff);
     EXPECT_EQ(c.style, glm::vec2(4.0f, 0.12f)) << "the style's two most-read values";
 }

@@ -47,7 +47,8 @@ class MaskTest : public OutlineTest {
         for (std::size_t i = 0; i < out.size(); ++i) {
             std::uint32_t v = 0;
             std::memcpy(&v, &ids->bytes[i * 4], 4);
-            out[i] = v == 0 ? 0u : objects[v - 1].ids.x;
+            const std::uint32_t object = render::id_target_object(v);
+            out[i] = object == 0 ? 0u : objects[object - 1].ids.x;
         }
         return out;
     }

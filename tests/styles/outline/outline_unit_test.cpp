@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace {
 
 using namespace ink;
@@ -71,6 +73,45 @@ TEST(OutlinePasses, RunOnlyForObjectsThatAskForThem) {
     render::FrameScene empty;
     EXPECT_FALSE(hull.prepare(nullptr, empty));
     EXPECT_FALSE(edges.prepare(nullptr, empty));
+}
+
+TEST(OutlinePasses, EdgesTagEachObjectWithItsLineLook) {
+    styles::EdgePass edges;
+    render::FrameScene frame =
+        frame_with({render::OUTLINE_EDGES, render::OUTLINE_HULL, render::OUTLINE_EDGES,
+                    render::OUTLINE_EDGES | render::OUTLINE_WORLD, render::OUTLINE_EDGES});
+    auto& objects = frame.draws.objects;
+    objects[1].ids.w = render::with_id_tag(objects[1].ids.w, 7); // a stale tag is cleared
+    objects[4].outline = {1.0f, 0.0f, 0.0f, 2.0f};
+    ASSERT_TRUE(edges.prepare(nullptr, frame));
+    const auto tag = [&](std::size_t i) { return render::id_target_tag(objects[i].ids.w); };
+    EXPECT_EQ(tag(0), 1u);
+    EXPECT_EQ(tag(1), 0u) << "no edges, no tag";
+    EXPECT_EQ(tag(2), 1u) << "the same look shares a tag";
+    EXPECT_EQ(tag(3), 2u) << "world units are another look";
+    EXPECT_EQ(tag(4), 3u) << "another colour is another look";
+    EXPECT_EQ(objects[3].ids.w & ~render::ID_OBJECT_MASK, 2u << render::ID_OBJECT_BITS);
+    EXPECT_EQ(objects[3].ids.w & render::ID_OBJECT_MASK,
+              render::OUTLINE_EDGES | render::OUTLINE_WORLD)
+        << "the outline flags stay";
+    ASSERT_EQ(edges.looks().size(), 3u);
+    EXPECT_EQ(edges.looks()[0], glm::vec4(0.0f, 0.0f, 0.0f, 2.0f));
+    EXPECT_EQ(edges.looks()[1], glm::vec4(0.0f, 0.0f, 0.0f, -2.0f)) << "negative: world units";
+    EXPECT_EQ(edges.looks()[2], glm::vec4(1.0f, 0.0f, 0.0f, 2.0f));
+    EXPECT_EQ(render::draw_constants(objects[3], 3).id, 4u | (2u << render::ID_OBJECT_BITS))
+        << "the scene pass writes the tag into the id target";
+}
+
+TEST(OutlinePasses, LooksPastTheTagsDrawWithTheLastOne) {
+    std::vector<std::uint32_t> flags(styles::MAX_EDGE_LOOKS + 5, render::OUTLINE_EDGES);
+    render::FrameScene frame = frame_with(flags);
+    for (std::size_t i = 0; i < flags.size(); ++i) {
+        frame.draws.objects[i].outline.w = 1.0f + static_cast<float>(i) * 0.001f;
+    }
+    styles::EdgePass edges;
+    ASSERT_TRUE(edges.prepare(nullptr, frame));
+    EXPECT_EQ(edges.looks().size(), styles::MAX_EDGE_LOOKS);
+    EXPECT_EQ(render::id_target_tag(frame.draws.objects.back().ids.w), render::ID_TAG_MAX);
 }
 
 TEST(OutlineParsers, MethodsAndColours) {

@@ -14,11 +14,11 @@ layout(constant_id = 0) const int STRIPES = 4;
 void main() {
     vec3 n = surface_normal();
     // Undo the model matrix's translation and uniform scale: bands follow the object.
-    vec3 centre = objects[v_object].model[3].xyz;
-    float scale = length(objects[v_object].model[1].xyz);
+    vec3 centre = draw_object.object.model[3].xyz;
+    float scale = length(draw_object.object.model[1].xyz);
     float y = (v_world_pos.y - centre.y) / scale;
     int band = int(floor(clamp((y + 1.0) * 0.5, 0.0, 0.9999) * float(STRIPES)));
-    vec3 stripe = objects[v_object].style[0].rgb;
+    vec3 stripe = draw_object.object.style[0].rgb;
     vec3 color = (band % 2 == 0) ? stripe : 0.5 * stripe;
     o_color = vec4(color, 1.0);
     write_gbuffer(n);

@@ -60,7 +60,9 @@ struct DrawConstants {
     glm::vec4 base_color{1.0f};
     glm::vec4 emissive{0.0f}; ///< w = 1 for unlit
     glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
-    std::uint32_t object = 0; ///< index into the frame's ObjectData array
+    /// The object's id-target value, id_target_value(index, ids.w): its ObjectData index + 1 and
+    /// its tag (what write_gbuffer writes).
+    std::uint32_t id = 0;
     float alpha_cutoff = 0.5f;
     /// ObjectData::style[0].xy: the two values a style reads most, per draw instead of per pixel
     /// (a read of objects[] gathers per pixel on lavapipe).
@@ -79,5 +81,35 @@ inline constexpr std::uint32_t OBJECT_HAS_UV = 1u << 1;
 inline constexpr std::uint32_t OUTLINE_HULL = 1u << 0;  ///< inverted hull
 inline constexpr std::uint32_t OUTLINE_EDGES = 1u << 1; ///< image-space edges
 inline constexpr std::uint32_t OUTLINE_WORLD = 1u << 2; ///< width in world units, else pixels
+
+/// The id target (R32_UINT) holds an object's ObjectData index + 1 (0: background) in its low
+/// ID_OBJECT_BITS and the object's tag above them. The tag is ObjectData::ids.w's top ID_TAG_BITS,
+/// which a pass may set in prepare() for a pass after the scene to read per pixel without a
+/// buffer read: the edge pass tags each object that asks for edges with its line look (0: none).
+/// Objects past ID_OBJECT_MASK in one frame share ids.
+inline constexpr std::uint32_t ID_TAG_BITS = 10;
+inline constexpr std::uint32_t ID_OBJECT_BITS = 32 - ID_TAG_BITS;
+inline constexpr std::uint32_t ID_OBJECT_MASK = (1u << ID_OBJECT_BITS) - 1u;
+/// Largest tag (ids.w >> ID_OBJECT_BITS).
+inline constexpr std::uint32_t ID_TAG_MAX = (1u << ID_TAG_BITS) - 1u;
+static_assert(ID_OBJECT_BITS == 22 && ID_OBJECT_MASK == 0x3FFFFFu,
+              "frame.glsl's INK_ID_OBJECT_BITS and INK_ID_OBJECT_MASK say the same");
+
+/// The id-target value of ObjectData `index` with ObjectData::ids.w `ids_w`.
+constexpr std::uint32_t id_target_value(std::uint32_t index, std::uint32_t ids_w) {
+    return ((index + 1u) & ID_OBJECT_MASK) | (ids_w & ~ID_OBJECT_MASK);
+}
+/// The ObjectData index + 1 in an id-target value (0: background).
+constexpr std::uint32_t id_target_object(std::uint32_t value) {
+    return value & ID_OBJECT_MASK;
+}
+/// The tag in an id-target value.
+constexpr std::uint32_t id_target_tag(std::uint32_t value) {
+    return value >> ID_OBJECT_BITS;
+}
+/// `ids_w` with its tag replaced by `tag` (at most ID_TAG_MAX).
+constexpr std::uint32_t with_id_tag(std::uint32_t ids_w, std::uint32_t tag) {
+    return (ids_w & ID_OBJECT_MASK) | (tag << ID_OBJECT_BITS);
+}
 
 } // namespace ink::render
