@@ -12,15 +12,15 @@ layout(location = 3) in vec2 v_uv;
 layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
-layout(location = 1) out vec4 o_normal;  // view-space normal xyz, w = view depth
-layout(location = 2) out uint o_id;      // ObjectData index + 1 and tag (frame.glsl INK_ID_*)
+layout(location = 1) out uvec4 o_geometry; // view normal, view depth, id (frame.glsl)
 
 // Specialisation constant 10: alpha-tested material (glTF alphaMode MASK): fragments whose
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
 // early depth test.
 layout(constant_id = 10) const bool ALPHA_MASK = false;
-// Specialisation constants 11 and 12: the frame's passes read the normal / object-id target, so
-// the pipeline has it and this shader writes it. Otherwise neither is computed.
+// Specialisation constants 11 and 12: the frame's passes read the normal / object id, so the
+// pipeline has the geometry target and this shader writes it (both are set together).
+// Otherwise nothing of it is computed.
 layout(constant_id = 11) const bool WRITE_NORMAL = false;
 layout(constant_id = 12) const bool WRITE_ID = false;
 // Specialisation constant 13: the object's material has a texture and its mesh UVs (the key's
@@ -46,14 +46,12 @@ vec4 surface_base_color() {
     return c;
 }
 
-// Writes the normal and id targets when the frame has them (every style calls it).
+// Writes the geometry target when the frame has it (every style calls it).
 void write_gbuffer(vec3 n) {
-    if (WRITE_NORMAL) {
+    if (WRITE_NORMAL || WRITE_ID) {
         vec4 view_pos = frame.view * vec4(v_world_pos, 1.0);
-        o_normal = vec4(normalize(mat3(frame.view) * n), -view_pos.z);
-    }
-    if (WRITE_ID) {
-        o_id = draw.id; // ObjectData index + 1 and the object's tag (frame.glsl); 0 = background
+        // draw.id: ObjectData index + 1 and the object's tag (frame.glsl); 0 is the background.
+        o_geometry = ink_geometry(normalize(mat3(frame.view) * n), -view_pos.z, draw.id);
     }
 }
 

@@ -159,12 +159,11 @@ Result<void> EdgePass::record(render::PassContext& ctx) {
     if (!edges) {
         return edges.error();
     }
-    // Without Sobel the colour is not read (and may be the output itself): binding 0 gets the
-    // normal target in its place.
+    // Without Sobel the colour is not read (and may be the output itself): binding 0 keeps the
+    // device's stand-in texture.
     const bool colour = m_settings.method == EdgeMethod::Colour;
-    const gpu::ImageId color = colour ? ctx.targets.color : ctx.targets.normal;
-    const gpu::ImageId reads_all[] = {ctx.targets.normal, ctx.targets.id, ctx.targets.color};
-    const std::span<const gpu::ImageId> reads(reads_all, colour ? 3 : 2);
+    const gpu::ImageId reads_all[] = {ctx.targets.geometry, ctx.targets.color};
+    const std::span<const gpu::ImageId> reads(reads_all, colour ? 2 : 1);
     gpu::PassDesc pass;
     pass.name = "edges";
     pass.colors[0] = {ctx.output, gpu::LoadOp::Load};
@@ -175,10 +174,9 @@ Result<void> EdgePass::record(render::PassContext& ctx) {
     cmd.bind_pipeline(*edges);
     ctx.bind_frame_set();
     const gpu::SamplerId point = ctx.renderer.point_sampler();
-    const gpu::SetWrite writes[] = {gpu::SetWrite::of_image(0, color, point),
-                                    gpu::SetWrite::of_image(1, ctx.targets.normal, point),
-                                    gpu::SetWrite::of_image(2, ctx.targets.id, point)};
-    cmd.bind_transient_set(gpu::SET_PASS, writes);
+    const gpu::SetWrite writes[] = {gpu::SetWrite::of_image(1, ctx.targets.geometry, point),
+                                    gpu::SetWrite::of_image(0, ctx.targets.color, point)};
+    cmd.bind_transient_set(gpu::SET_PASS, std::span(writes, colour ? 2 : 1));
     auto looks = upload_looks(ctx.device);
     if (!looks) {
         return looks.error();

@@ -1,9 +1,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Edges: lines found in the scene targets, blended over the output, for objects that ask for
-// them. Inputs: set 2 binding 0 the scene colour (display-referred), 1 the normal target (view
-// normal xyz, view depth w), 2 the id target (ObjectData index + 1, 0 = background, and above
-// it the object's tag: its line look, 0 for an object without edges); set 3 the looks by tag
+// them. Inputs: set 2 binding 0 the scene colour (display-referred), 1 the geometry target
+// (frame.glsl ink_geometry: view normal, view depth, and the id: ObjectData index + 1, 0 =
+// background, and above it the object's tag: its line look, 0 for an object without edges),
+// one fetch per tap; set 3 the looks by tag
 // (EdgePass::looks: rgb colour, w width, negative in world units); the per-frame values as
 // edges.vert's flat varyings. Specialisation constants: 0 OUTPUT_SRGB
 // (the output encodes on write, so the display-referred line colour is decoded first), 1 METHOD
@@ -23,8 +24,7 @@ layout(constant_id = 1) const uint METHOD = 0;
 layout(constant_id = 2) const uint WIDE = 0;
 
 layout(set = 2, binding = 0) uniform sampler2D u_color;
-layout(set = 2, binding = 1) uniform sampler2D u_normal;
-layout(set = 2, binding = 2) uniform usampler2D u_id;
+layout(set = 2, binding = 1) uniform usampler2D u_geometry;
 layout(set = 3, binding = 0, std140) uniform EdgeLooks {
     vec4 looks[1024]; // by tag (render::ID_TAG_MAX + 1)
 } edge_looks;
@@ -104,8 +104,9 @@ vec4 narrow_line(Centre c, float depth_c) {
     float owner_depth = 0.0;
     for (int i = 0; i < 4; ++i) {
         ivec2 q = clamped(g_p + CROSS[i]);
-        uint id_q = texelFetch(u_id, q, 0).r;
-        vec4 nd_q = texelFetch(u_normal, q, 0);
+        uvec4 g_q = texelFetch(u_geometry, q, 0);
+        uint id_q = g_q.z;
+        vec4 nd_q = ink_geometry_normal_depth(g_q);
         any = across(c, q, id_q, nd_q) || any;
         bool first = owner == 0u && wants_edges(id_q);
         owner = first ? id_q : owner;
@@ -130,7 +131,8 @@ vec4 wide_object_line(Centre c, float depth_c) {
             float coverage = clamp(h + 1.0 - length(vec2(x, y)), 0.0, 1.0);
             if ((x != 0 || y != 0) && coverage > best) {
                 ivec2 q = clamped(g_p + ivec2(x, y));
-                if (across(c, q, texelFetch(u_id, q, 0).r, texelFetch(u_normal, q, 0))) {
+                uvec4 g_q = texelFetch(u_geometry, q, 0);
+                if (across(c, q, g_q.z, ink_geometry_normal_depth(g_q))) {
                     best = coverage;
                 }
             }
@@ -151,11 +153,12 @@ vec4 wide_background_line() {
                 continue;
             }
             ivec2 q = clamped(g_p + ivec2(x, y));
-            uint id_q = texelFetch(u_id, q, 0).r;
+            uvec4 g_q = texelFetch(u_geometry, q, 0);
+            uint id_q = g_q.z;
             if (!wants_edges(id_q)) {
                 continue;
             }
-            float h = 0.5 * line_width(look(id_q), texelFetch(u_normal, q, 0).w);
+            float h = 0.5 * line_width(look(id_q), uintBitsToFloat(g_q.w));
             float coverage = clamp(h + 1.0 - dist, 0.0, 1.0);
             if (coverage > best) {
                 best = coverage;
@@ -166,8 +169,7 @@ vec4 wide_background_line() {
     return vec4(look(owner_best).rgb, best); // tag 0's entry is zero
 }
 
-vec4 depth_normal_line(uint id_c) {
-    vec4 nd_c = texelFetch(u_normal, g_p, 0);
+vec4 depth_normal_line(uint id_c, vec4 nd_c) {
     Centre c;
     c.id = id_c;
     c.pos = view_position(g_p, nd_c.w);
@@ -192,7 +194,7 @@ vec4 colour_line(uint id_c) {
         for (int j = -1; j <= 1 && owner == 0u; ++j) {
             for (int i = -1; i <= 1 && owner == 0u; ++i) {
                 ivec2 q = clamped(g_p + ivec2(i, j) * v_radius);
-                uint id_q = texelFetch(u_id, q, 0).r;
+                uint id_q = texelFetch(u_geometry, q, 0).z;
                 if (wants_edges(id_q)) {
                     owner = id_q;
                     at = q;
@@ -204,7 +206,7 @@ vec4 colour_line(uint id_c) {
         }
     }
     vec4 owner_look = look(owner);
-    float w = line_width(owner_look, texelFetch(u_normal, at, 0).w);
+    float w = line_width(owner_look, uintBitsToFloat(texelFetch(u_geometry, at, 0).w));
     int k = max(1, int(round(0.5 * w)));
     float l[9];
     for (int j = 0; j < 3; ++j) {
@@ -224,13 +226,15 @@ vec4 colour_line(uint id_c) {
 
 void main() {
     g_p = ivec2(gl_FragCoord.xy);
-    g_last = textureSize(u_id, 0) - 1;
-    uint id_c = texelFetch(u_id, g_p, 0).r;
+    g_last = textureSize(u_geometry, 0) - 1;
+    uvec4 g_c = texelFetch(u_geometry, g_p, 0);
+    uint id_c = g_c.z;
     // An object without edges gets no line, not even from a neighbour that has them.
     if (id_c != 0u && !wants_edges(id_c)) {
         discard;
     }
-    vec4 line = METHOD == 0u ? depth_normal_line(id_c) : colour_line(id_c);
+    vec4 line = METHOD == 0u ? depth_normal_line(id_c, ink_geometry_normal_depth(g_c))
+                             : colour_line(id_c);
     if (line.a <= 0.0) {
         discard;
     }

@@ -11,9 +11,8 @@ namespace {
 using render::Target;
 using render::target_bit;
 
-// Every layout plan_frame() can choose (the id comes with the normal: see Renderer).
-constexpr std::uint8_t LAYOUTS[] = {0, render::TARGET_NORMAL,
-                                    render::TARGET_NORMAL | render::TARGET_ID};
+// Every layout plan_frame() can choose (normal and id share the geometry target).
+constexpr std::uint8_t LAYOUTS[] = {0, render::TARGET_NORMAL | render::TARGET_ID};
 
 } // namespace
 
@@ -109,13 +108,9 @@ Result<void> HullPass::record(render::PassContext& ctx) {
     pass.name = "hull";
     pass.colors[0] = {ctx.targets.color, gpu::LoadOp::Load};
     pass.color_count = 1;
-    if ((targets & render::TARGET_NORMAL) != 0) {
-        pass.colors[1] = {ctx.targets.normal, gpu::LoadOp::Load};
+    if ((targets & (render::TARGET_NORMAL | render::TARGET_ID)) != 0) {
+        pass.colors[1] = {ctx.targets.geometry, gpu::LoadOp::Load};
         pass.color_count = 2;
-    }
-    if ((targets & render::TARGET_ID) != 0) {
-        pass.colors[2] = {ctx.targets.id, gpu::LoadOp::Load};
-        pass.color_count = 3;
     }
     pass.depth = {ctx.targets.depth, gpu::LoadOp::Load};
     gpu::CommandList& cmd = ctx.cmd;

@@ -142,16 +142,15 @@ TEST_F(StylePrograms, TargetBitsSelectTheWrittenTargets) {
     EXPECT_FALSE(has_constant(colour_only, render::SPEC_WRITE_ID));
     key.targets = render::TARGET_NORMAL | render::TARGET_ID;
     const auto all = render::scene_pipeline_base(key, m_library.targets());
-    EXPECT_EQ(all.color_count, 3u);
-    EXPECT_EQ(all.color_formats[1], m_library.targets().normal);
-    EXPECT_EQ(all.color_formats[2], m_library.targets().id);
+    EXPECT_EQ(all.color_count, 2u) << "normal and id share the geometry target";
+    EXPECT_EQ(all.color_formats[1], m_library.targets().geometry);
+    EXPECT_EQ(all.color_formats[1], gpu::Format::RGBA32Uint);
     EXPECT_EQ(constant(all, render::SPEC_WRITE_NORMAL), 1u);
     EXPECT_EQ(constant(all, render::SPEC_WRITE_ID), 1u);
     key.targets = render::TARGET_ID;
     const auto id_only = render::scene_pipeline_base(key, m_library.targets());
-    EXPECT_EQ(id_only.color_count, 3u) << "the id keeps its location";
-    EXPECT_EQ(id_only.color_formats[1], m_library.targets().normal) << "behind the normal slot";
-    EXPECT_FALSE(has_constant(id_only, render::SPEC_WRITE_NORMAL)) << "which it does not write";
+    EXPECT_EQ(id_only.color_count, 2u) << "the id lives in the geometry target";
+    EXPECT_EQ(id_only.color_formats[1], m_library.targets().geometry);
     EXPECT_NE(gpu::hash(colour_only), gpu::hash(all));
 }
 

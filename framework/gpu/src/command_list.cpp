@@ -72,7 +72,7 @@ void CommandList::begin_pass(const PassDesc& pass) {
         c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         c.loadOp = to_vk(a.load);
         c.storeOp = a.store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        if (img.desc.format == Format::R32Uint) {
+        if (is_integer(img.desc.format)) {
             std::memcpy(c.clearValue.color.uint32, a.clear_uint.data(), sizeof(std::uint32_t) * 4);
         } else {
             std::memcpy(c.clearValue.color.float32, a.clear_color.data(), sizeof(float) * 4);

@@ -261,7 +261,7 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
         VkPipelineColorBlendAttachmentState& b = blend[i];
         b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                            VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-        const bool integer = desc.color_formats[i] == Format::R32Uint;
+        const bool integer = is_integer(desc.color_formats[i]);
         // Without independentBlend every attachment must blend alike: such a device draws
         // blended objects opaque rather than failing.
         const bool can_blend = d.context->independent_blend() || desc.color_count == 1;

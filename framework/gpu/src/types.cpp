@@ -21,6 +21,8 @@ std::uint32_t format_bytes(Format format) {
         return 4;
     case Format::RGBA16Float:
         return 8;
+    case Format::RGBA32Uint:
+        return 16;
     }
     return 0;
 }
@@ -43,6 +45,8 @@ const char* format_name(Format format) {
         return "rgba16f";
     case Format::R32Uint:
         return "r32ui";
+    case Format::RGBA32Uint:
+        return "rgba32ui";
     case Format::D32Float:
         return "d32";
     }

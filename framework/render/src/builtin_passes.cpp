@@ -10,13 +10,9 @@ Result<void> ScenePass::record(PassContext& ctx) {
     pass.name = "scene";
     pass.colors[0] = {ctx.targets.color, gpu::LoadOp::Clear, {clear.r, clear.g, clear.b, clear.a}};
     pass.color_count = 1;
-    if ((targets & TARGET_NORMAL) != 0) {
-        pass.colors[1] = {ctx.targets.normal, gpu::LoadOp::Clear, {0.0f, 0.0f, 0.0f, 0.0f}};
+    if ((targets & (TARGET_NORMAL | TARGET_ID)) != 0) {
+        pass.colors[1] = {ctx.targets.geometry, gpu::LoadOp::Clear}; // zero: the background
         pass.color_count = 2;
-    }
-    if ((targets & TARGET_ID) != 0) {
-        pass.colors[2] = {ctx.targets.id, gpu::LoadOp::Clear};
-        pass.color_count = 3;
     }
     pass.depth = {ctx.targets.depth, gpu::LoadOp::Clear};
     pass.depth.store = frame.plan.depth_read;

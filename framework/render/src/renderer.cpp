@@ -90,7 +90,7 @@ Renderer::~Renderer() {
             m_device.destroy(f.object_set);
         }
     }
-    for (gpu::ImageId i : {m_targets.color, m_targets.normal, m_targets.id, m_targets.depth}) {
+    for (gpu::ImageId i : {m_targets.color, m_targets.geometry, m_targets.depth}) {
         if (i.valid()) {
             m_device.destroy(i);
         }
@@ -199,8 +199,7 @@ const MaterialInfo& Renderer::material(MaterialHandle handle) const {
 
 Result<void> Renderer::ensure_targets(gpu::Extent extent, std::uint8_t scene_targets, bool color) {
     if (m_targets.extent != extent) {
-        for (gpu::ImageId* i :
-             {&m_targets.color, &m_targets.normal, &m_targets.id, &m_targets.depth}) {
+        for (gpu::ImageId* i : {&m_targets.color, &m_targets.geometry, &m_targets.depth}) {
             if (i->valid()) {
                 m_device.destroy(*i); // deferred: the previous frame may still read them
                 *i = {};
@@ -211,7 +210,7 @@ Result<void> Renderer::ensure_targets(gpu::Extent extent, std::uint8_t scene_tar
     const SceneTargets& f = m_styles.targets();
     const std::uint32_t color_usage =
         gpu::IMAGE_COLOR_ATTACHMENT | gpu::IMAGE_SAMPLED | gpu::IMAGE_TRANSFER_SRC;
-    // Normal and id exist only once a frame writes them.
+    // The geometry target exists only once a frame writes it.
     const struct {
         gpu::ImageId* image;
         gpu::Format format;
@@ -220,9 +219,8 @@ Result<void> Renderer::ensure_targets(gpu::Extent extent, std::uint8_t scene_tar
         bool wanted;
     } wanted[] = {
         {&m_targets.color, f.color, color_usage, "scene colour", color},
-        {&m_targets.normal, f.normal, color_usage, "scene normal",
-         (scene_targets & TARGET_NORMAL) != 0},
-        {&m_targets.id, f.id, color_usage, "scene id", (scene_targets & TARGET_ID) != 0},
+        {&m_targets.geometry, f.geometry, color_usage, "scene geometry",
+         (scene_targets & (TARGET_NORMAL | TARGET_ID)) != 0},
         {&m_targets.depth, f.depth, gpu::IMAGE_DEPTH_ATTACHMENT | gpu::IMAGE_SAMPLED, "scene depth",
          true},
     };
@@ -320,10 +318,10 @@ std::vector<std::string> Renderer::pass_names() const {
 
 namespace {
 
-// The id sits at location 2, after the normal: a layout with the id has the normal too (an
-// unused slot between them would not match the shaders' outputs).
+// Normal and id share the geometry target: a layout has both or neither.
 std::uint8_t layout_of(std::uint8_t bits) {
-    return (bits & TARGET_ID) != 0 ? static_cast<std::uint8_t>(bits | TARGET_NORMAL) : bits;
+    return (bits & (TARGET_NORMAL | TARGET_ID)) != 0 ? std::uint8_t{TARGET_NORMAL | TARGET_ID}
+                                                     : std::uint8_t{0};
 }
 
 std::uint8_t scene_bits_read(TargetSet reads) {

@@ -68,13 +68,13 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     const bool blend = (key.flags & KEY_ALPHA_BLEND) != 0;
     d.depth_write = !blend;
     d.depth_compare = gpu::CompareOp::LessOrEqual;
-    // Colour is location 0, normal 1, id 2 in every shader; a layout with the id has the normal
-    // attachment too (the renderer plans them so), written only when the key says so.
+    // Colour is location 0 and the geometry target 1 in every shader, written only when the key
+    // says so (normal and id come together: the renderer plans them so).
     const bool normal = (key.targets & TARGET_NORMAL) != 0;
     const bool id = (key.targets & TARGET_ID) != 0;
-    d.color_count = id ? 3 : (normal ? 2 : 1);
-    d.color_formats = {targets.color, normal || id ? targets.normal : gpu::Format::Undefined,
-                       id ? targets.id : gpu::Format::Undefined, gpu::Format::Undefined};
+    d.color_count = normal || id ? 2 : 1;
+    d.color_formats = {targets.color, normal || id ? targets.geometry : gpu::Format::Undefined,
+                       gpu::Format::Undefined, gpu::Format::Undefined};
     d.blend = {blend ? gpu::BlendMode::Alpha : gpu::BlendMode::Opaque, gpu::BlendMode::Opaque,
                gpu::BlendMode::Opaque, gpu::BlendMode::Opaque};
     d.depth_format = targets.depth;

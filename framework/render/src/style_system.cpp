@@ -5,6 +5,7 @@
 #include <ink/render/style_system.hpp>
 
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <array>
@@ -85,6 +86,17 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
 }
 
 } // namespace
+
+GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index) {
+    std::uint32_t words[4];
+    std::memcpy(words, bytes + index * sizeof(words), sizeof(words));
+    GeometryTexel t;
+    const glm::vec2 xy = glm::unpackHalf2x16(words[0]);
+    t.normal = glm::vec3(xy, glm::unpackHalf2x16(words[1]).x);
+    t.id = words[2];
+    std::memcpy(&t.depth, &words[3], sizeof(t.depth));
+    return t;
+}
 
 DrawConstants draw_constants(const ObjectData& object, std::uint32_t index) {
     DrawConstants c;
@@ -241,8 +253,8 @@ std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) cons
         const std::size_t n = layouts.size();
         for (std::size_t i = 0; i < n; ++i) {
             auto with = static_cast<std::uint8_t>(layouts[i] | frame->extra_targets);
-            if ((with & TARGET_ID) != 0) {
-                with |= TARGET_NORMAL; // as Renderer::plan_frame lays them out
+            if ((with & (TARGET_NORMAL | TARGET_ID)) != 0) {
+                with |= TARGET_NORMAL | TARGET_ID; // as Renderer::plan_frame lays them out
             }
             if (std::find(layouts.begin(), layouts.end(), with) == layouts.end()) {
                 layouts.push_back(with);

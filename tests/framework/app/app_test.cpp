@@ -72,6 +72,11 @@ class AppTest : public ::testing::Test {
         return id == 0 || id > objects.size() ? 0u : objects[id - 1].ids.x;
     }
 
+    /// The id-target value at pixel `px` of a geometry target read back.
+    static std::uint32_t id_at(const gpu::HostImage& geometry, std::size_t px) {
+        return render::geometry_texel(geometry.bytes.data(), px).id;
+    }
+
     gpu::HostImage read(gpu::ImageId image) {
         auto host = gpu::read_image(m_app->device(), image);
         EXPECT_TRUE(host);
@@ -87,12 +92,10 @@ TEST_F(AppTest, RendersEntitiesAndWritesTheirIds) {
     ecs::Entity b = spawn(render::make_cube(0.8f), {1.5f, 0, 0}, {0.2f, 0.3f, 0.9f, 1});
     ASSERT_TRUE(m_app->prepare());
     ASSERT_TRUE(m_app->run(3));
-    const gpu::HostImage ids = read(m_app->renderer().targets().id);
+    const gpu::HostImage ids = read(m_app->renderer().targets().geometry);
     std::set<std::uint32_t> seen;
-    for (std::size_t i = 0; i < ids.bytes.size(); i += 4) {
-        std::uint32_t v;
-        std::memcpy(&v, &ids.bytes[i], 4);
-        seen.insert(entity_id(v));
+    for (std::size_t i = 0; i < ids.bytes.size() / 16; ++i) {
+        seen.insert(entity_id(id_at(ids, i)));
     }
     EXPECT_EQ(seen, (std::set<std::uint32_t>{0u, a.index() + 1, b.index() + 1}));
     EXPECT_EQ(m_app->renderer().scene_stats().draws, 2u);
@@ -115,14 +118,12 @@ TEST_F(AppTest, MovingAnEntityMovesItsPixelsNextFrame) {
     ASSERT_TRUE(m_app->prepare());
     ASSERT_TRUE(m_app->run(1));
     auto centroid = [&] {
-        const gpu::HostImage ids = read(m_app->renderer().targets().id);
+        const gpu::HostImage ids = read(m_app->renderer().targets().geometry);
         double x = 0;
         double n = 0;
         for (std::uint32_t y = 0; y < ids.height; ++y) {
             for (std::uint32_t px = 0; px < ids.width; ++px) {
-                std::uint32_t v;
-                std::memcpy(&v, &ids.bytes[(y * ids.width + px) * 4], 4);
-                if (entity_id(v) == e.index() + 1) {
+                if (entity_id(id_at(ids, std::size_t{y} * ids.width + px)) == e.index() + 1) {
                     x += px;
                     n += 1;
                 }
@@ -154,7 +155,7 @@ TEST_F(AppTest, FourStylesBindFourPipelinesAndAStyleChangeTouchesOnlyItsObject) 
     EXPECT_EQ(m_app->renderer().scene_stats().draws, 5u);
     EXPECT_EQ(m_app->renderer().scene_stats().pipeline_binds, 4u) << "one bind per distinct key";
     const gpu::HostImage before = read(m_app->renderer().targets().color);
-    const gpu::HostImage ids = read(m_app->renderer().targets().id);
+    const gpu::HostImage ids = read(m_app->renderer().targets().geometry);
     const auto pipelines = m_app->device().pipelines_created();
 
     m_app->world().emplace_or_replace<scene::Style>(
@@ -169,10 +170,8 @@ TEST_F(AppTest, FourStylesBindFourPipelinesAndAStyleChangeTouchesOnlyItsObject) 
     const std::uint32_t target_id = objects[0].index() + 1;
     for (std::size_t px = 0; px < before.bytes.size() / 4; ++px) {
         const bool differs = std::memcmp(&before.bytes[px * 4], &after.bytes[px * 4], 3) != 0;
-        std::uint32_t id;
-        std::memcpy(&id, &ids.bytes[px * 4], 4);
         if (differs) {
-            (entity_id(id) == target_id ? changed_inside : changed_outside) += 1;
+            (entity_id(id_at(ids, px)) == target_id ? changed_inside : changed_outside) += 1;
         }
     }
     EXPECT_GT(changed_inside, 100u) << "the restyled sphere looks different";

@@ -29,7 +29,7 @@ class ProbePass final : public render::RenderPass {
     }
     Result<void> record(render::PassContext& ctx) override {
         ++recorded;
-        saw_targets = ctx.targets.normal.valid() && ctx.targets.id.valid();
+        saw_targets = ctx.targets.geometry.valid();
         return {};
     }
     bool wanted = true;
@@ -45,8 +45,7 @@ TEST_F(PassList, TargetsAreWrittenOnlyWhenARunningPassReadsThem) {
     ASSERT_TRUE(frame(presenter, nullptr, true));
     EXPECT_EQ(m_frame.plan.scene_targets, 0u) << "no pass reads normal or id";
     EXPECT_FALSE(m_frame.plan.depth_read);
-    EXPECT_FALSE(m_renderer->targets().normal.valid()) << "never created, never written";
-    EXPECT_FALSE(m_renderer->targets().id.valid());
+    EXPECT_FALSE(m_renderer->targets().geometry.valid()) << "never created, never written";
 
     auto probe = std::make_unique<ProbePass>();
     ProbePass* p = probe.get();
@@ -72,13 +71,17 @@ TEST_F(PassList, TargetsAreWrittenOnlyWhenARunningPassReadsThem) {
     EXPECT_TRUE(p->saw_targets);
     EXPECT_EQ(m_styles.fallbacks(), 0u) << "the prewarmed layout was used";
     // The scene pass wrote the normals and ids the probe reads.
-    auto ids = gpu::read_image(device(), m_renderer->targets().id);
-    ASSERT_TRUE(ids);
+    auto geometry = gpu::read_image(device(), m_renderer->targets().geometry);
+    ASSERT_TRUE(geometry);
     std::size_t torus = 0;
-    for (std::size_t i = 0; i < ids->bytes.size(); i += 4) {
-        std::uint32_t v = 0;
-        std::memcpy(&v, &ids->bytes[i], 4);
-        torus += v == 1u ? 1 : 0;
+    for (std::size_t i = 0; i < geometry->bytes.size() / 16; ++i) {
+        const render::GeometryTexel t = render::geometry_texel(geometry->bytes.data(), i);
+        const bool on_torus = t.id == 1u;
+        torus += on_torus ? 1 : 0;
+        if (on_torus) {
+            EXPECT_NEAR(glm::length(t.normal), 1.0f, 2e-3f) << "a unit view normal";
+            EXPECT_GT(t.depth, 0.0f) << "in front of the camera";
+        }
     }
     EXPECT_GT(torus, 500u);
     const std::vector<std::string>& timed = profiler.pass_names();

@@ -30,15 +30,13 @@ glm::vec4 SceneFrame::color_at(std::uint32_t x, std::uint32_t y) const {
 }
 
 std::uint32_t SceneFrame::object(std::uint32_t x, std::uint32_t y) const {
-    std::uint32_t v = 0;
-    std::memcpy(&v, &id.bytes[(std::size_t{y} * id.width + x) * 4], 4);
-    return v;
+    return render::id_target_object(
+        render::geometry_texel(geometry.bytes.data(), std::size_t{y} * geometry.width + x).id);
 }
 
 glm::vec3 SceneFrame::view_normal(std::uint32_t x, std::uint32_t y) const {
-    std::uint16_t h[4];
-    std::memcpy(h, &normal.bytes[(std::size_t{y} * normal.width + x) * 8], 8);
-    return {glm::unpackHalf1x16(h[0]), glm::unpackHalf1x16(h[1]), glm::unpackHalf1x16(h[2])};
+    return render::geometry_texel(geometry.bytes.data(), std::size_t{y} * geometry.width + x)
+        .normal;
 }
 
 void CelRenderTest::SetUp() {
@@ -111,13 +109,11 @@ SceneFrame CelRenderTest::render(const render::DrawList& draws, const render::Re
     device().wait_idle();
     const render::SceneTargetImages& t = m_renderer->targets();
     auto color = gpu::read_image(device(), t.color);
-    auto normal = gpu::read_image(device(), t.normal);
-    auto id = gpu::read_image(device(), t.id);
-    EXPECT_TRUE(color && normal && id);
-    if (color && normal && id) {
+    auto geometry = gpu::read_image(device(), t.geometry);
+    EXPECT_TRUE(color && geometry);
+    if (color && geometry) {
         frame.color = std::move(*color);
-        frame.normal = std::move(*normal);
-        frame.id = std::move(*id);
+        frame.geometry = std::move(*geometry);
     }
     device().destroy(*output);
     return frame;

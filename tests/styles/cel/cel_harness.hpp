@@ -21,13 +21,13 @@ namespace ink::test {
 
 /// The scene targets of one rendered frame.
 struct SceneFrame {
-    gpu::HostImage color;  ///< RGBA8 (or RGBA16F), display-referred
-    gpu::HostImage normal; ///< RGBA16F view-space normal + view depth
-    gpu::HostImage id;     ///< R32Uint object id
+    gpu::HostImage color;    ///< RGBA8 (or RGBA16F), display-referred
+    gpu::HostImage geometry; ///< view normal, view depth, id (render::GeometryTexel)
     /// An RGBA8 colour pixel.
     [[nodiscard]] glm::u8vec4 rgba(std::uint32_t x, std::uint32_t y) const;
     /// A colour pixel of either format as floats.
     [[nodiscard]] glm::vec4 color_at(std::uint32_t x, std::uint32_t y) const;
+    /// The ObjectData index + 1 drawn at a pixel (0: background).
     [[nodiscard]] std::uint32_t object(std::uint32_t x, std::uint32_t y) const;
     [[nodiscard]] glm::vec3 view_normal(std::uint32_t x, std::uint32_t y) const;
 };

@@ -40,13 +40,12 @@ class MaskTest : public OutlineTest {
 
     // The entity drawn at each pixel of the last frame (its entity index + 1; 0 background).
     std::vector<std::uint32_t> entity_ids() {
-        auto ids = gpu::read_image(m_app->device(), m_app->renderer().targets().id);
+        auto ids = gpu::read_image(m_app->device(), m_app->renderer().targets().geometry);
         EXPECT_TRUE(ids);
         const auto& objects = m_app->world().resource<render::FrameScene>().draws.objects;
-        std::vector<std::uint32_t> out(ids->bytes.size() / 4);
+        std::vector<std::uint32_t> out(ids->bytes.size() / 16);
         for (std::size_t i = 0; i < out.size(); ++i) {
-            std::uint32_t v = 0;
-            std::memcpy(&v, &ids->bytes[i * 4], 4);
+            const std::uint32_t v = render::geometry_texel(ids->bytes.data(), i).id;
             const std::uint32_t object = render::id_target_object(v);
             out[i] = object == 0 ? 0u : objects[object - 1].ids.x;
         }

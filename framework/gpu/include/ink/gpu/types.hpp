@@ -30,11 +30,16 @@ enum class Format : std::uint8_t {
     BGRA8Srgb,
     RGBA16Float,
     R32Uint,
+    RGBA32Uint,
     D32Float,
 };
 
 /// Bytes per texel of a format (0 for Undefined).
 std::uint32_t format_bytes(Format format);
+/// Whether a format holds unsigned integers (cleared with LoadOp's clear_uint, never blended).
+constexpr bool is_integer(Format format) {
+    return format == Format::R32Uint || format == Format::RGBA32Uint;
+}
 /// Whether a format is a depth format.
 constexpr bool is_depth(Format format) {
     return format == Format::D32Float;

@@ -107,6 +107,17 @@ constexpr std::uint32_t id_target_object(std::uint32_t value) {
 constexpr std::uint32_t id_target_tag(std::uint32_t value) {
     return value >> ID_OBJECT_BITS;
 }
+/// One texel of the geometry target (RGBA32_UINT, frame.glsl's ink_geometry): x the view
+/// normal's x and y as halves, y its z as a half, z the id-target value, w the view depth's
+/// float bits. Cleared to zero: the background has id 0.
+struct GeometryTexel {
+    glm::vec3 normal{0.0f}; ///< view-space, unit length on objects
+    float depth = 0.0f;     ///< view depth (distance along the view axis)
+    std::uint32_t id = 0;   ///< id_target_value
+};
+/// Texel `index` of a geometry target read back (gpu::read_image: 16 bytes a texel).
+GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index);
+
 /// `ids_w` with its tag replaced by `tag` (at most ID_TAG_MAX).
 constexpr std::uint32_t with_id_tag(std::uint32_t ids_w, std::uint32_t tag) {
     return (ids_w & ID_OBJECT_MASK) | (tag << ID_OBJECT_BITS);

@@ -31,11 +31,12 @@ enum PipelineFlags : std::uint8_t {
     KEY_EMISSIVE = 1u << 7,        ///< the material emits (emissive > 0): glows are computed
 };
 
-/// PipelineKey::targets bits: the scene targets a pipeline writes besides colour and depth.
-/// The frame's pass list decides them (a target no pass reads is not written).
+/// PipelineKey::targets bits: what a pipeline writes besides colour and depth. The frame's pass
+/// list decides them (a target no pass reads is not written). Both live in the one geometry
+/// target (SceneTargets::geometry), so a frame plans them together.
 enum TargetBits : std::uint8_t {
-    TARGET_NORMAL = 1u << 0, ///< view-space normal + view depth (RGBA16F)
-    TARGET_ID = 1u << 1,     ///< ObjectData index + 1, 0 = background (R32_UINT)
+    TARGET_NORMAL = 1u << 0, ///< view-space normal + view depth
+    TARGET_ID = 1u << 1,     ///< ObjectData index + 1 and tag, 0 = background
 };
 
 /// PipelineKey::lights for pipelines that draw any set of lights (a loop over the frame's light

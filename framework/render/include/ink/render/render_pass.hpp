@@ -27,8 +27,8 @@ class StyleLibrary;
 /// The frame's render targets.
 enum class Target : std::uint8_t {
     Color,  ///< display-referred scene colour (RGBA8)
-    Normal, ///< view-space normal + view depth (RGBA16F)
-    Id,     ///< the frame's object: ObjectData index + 1, 0 = background (R32_UINT)
+    Normal, ///< view-space normal + view depth (in SceneTargetImages::geometry)
+    Id,     ///< the frame's object: id_target_value, 0 = background (in the geometry target)
     Depth,  ///< D32
     Output, ///< the swapchain or offscreen image
 };
@@ -43,8 +43,7 @@ constexpr TargetSet target_bit(Target t) {
 /// The scene targets' images (recreated on resize).
 struct SceneTargetImages {
     gpu::ImageId color;
-    gpu::ImageId normal;
-    gpu::ImageId id;
+    gpu::ImageId geometry; ///< Target::Normal and Target::Id (GeometryTexel)
     gpu::ImageId depth;
     gpu::Extent extent;
 };

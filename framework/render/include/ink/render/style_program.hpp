@@ -24,9 +24,10 @@ class Renderer;
 
 /// Attachment formats of the scene pass.
 struct SceneTargets {
-    gpu::Format color = gpu::Format::RGBA8Unorm;   ///< display-referred colour
-    gpu::Format normal = gpu::Format::RGBA16Float; ///< view-space normal + view depth
-    gpu::Format id = gpu::Format::R32Uint;         ///< ObjectData index + 1
+    gpu::Format color = gpu::Format::RGBA8Unorm; ///< display-referred colour
+    /// View normal, view depth and id in one texel (render::GeometryTexel): one attachment
+    /// to write and one fetch per tap for a pass that reads them.
+    gpu::Format geometry = gpu::Format::RGBA32Uint;
     gpu::Format depth = gpu::Format::D32Float;
 };
 
