@@ -51,15 +51,16 @@ struct ObjectData {
 #define INK_ID_OBJECT_MASK 0x3FFFFFu
 
 // The geometry target (RGBA32_UINT, render::GeometryTexel): x the view normal's x and y as
-// halves, y its z, z the id (above), w the view depth's float bits; zero on the background. One
-// attachment for the scene to write and one fetch per tap for the edge pass.
+// snorm16, y its z, z the id (above), w the view depth's float bits; zero on the background. One
+// attachment for the scene to write and one fetch per tap for the edge pass. (Halves cost the
+// scene pass 20 M more instructions a frame at 1280 x 720 on lavapipe than snorm16.)
 uvec4 ink_geometry(vec3 view_normal, float view_depth, uint id) {
-    return uvec4(packHalf2x16(view_normal.xy), packHalf2x16(vec2(view_normal.z, 0.0)), id,
+    return uvec4(packSnorm2x16(view_normal.xy), packSnorm2x16(vec2(view_normal.z, 0.0)), id,
                  floatBitsToUint(view_depth));
 }
 // xyz the view normal, w the view depth.
 vec4 ink_geometry_normal_depth(uvec4 g) {
-    return vec4(unpackHalf2x16(g.x), unpackHalf2x16(g.y).x, uintBitsToFloat(g.w));
+    return vec4(unpackSnorm2x16(g.x), unpackSnorm2x16(g.y).x, uintBitsToFloat(g.w));
 }
 
 layout(set = 0, binding = 1, std430) readonly buffer Objects {

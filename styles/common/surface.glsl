@@ -7,7 +7,6 @@
 
 layout(location = 0) in vec3 v_world_pos;
 layout(location = 1) in vec3 v_world_normal;
-layout(location = 2) in vec3 v_view_normal;
 layout(location = 3) in vec2 v_uv;
 layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 

@@ -13,7 +13,6 @@ layout(location = 3) in vec2 a_uv;
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec3 v_world_normal;
-layout(location = 2) out vec3 v_view_normal;
 layout(location = 3) out vec2 v_uv;
 layout(location = 4) flat out int v_light_count; // see lighting.glsl: not read per fragment
 
@@ -26,7 +25,6 @@ void main() {
     mat3 m = mat3(draw.model);
     mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
     v_world_normal = cofactor * a_normal / dot(m[0], cofactor[0]);
-    v_view_normal = mat3(frame.view) * v_world_normal;
     v_uv = a_uv;
     v_light_count = int(frame.params.z);
     gl_Position = frame.view_proj * world;

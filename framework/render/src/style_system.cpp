@@ -91,8 +91,8 @@ GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index) {
     std::uint32_t words[4];
     std::memcpy(words, bytes + index * sizeof(words), sizeof(words));
     GeometryTexel t;
-    const glm::vec2 xy = glm::unpackHalf2x16(words[0]);
-    t.normal = glm::vec3(xy, glm::unpackHalf2x16(words[1]).x);
+    const glm::vec2 xy = glm::unpackSnorm2x16(words[0]);
+    t.normal = glm::vec3(xy, glm::unpackSnorm2x16(words[1]).x);
     t.id = words[2];
     std::memcpy(&t.depth, &words[3], sizeof(t.depth));
     return t;

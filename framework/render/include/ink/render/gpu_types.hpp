@@ -108,7 +108,7 @@ constexpr std::uint32_t id_target_tag(std::uint32_t value) {
     return value >> ID_OBJECT_BITS;
 }
 /// One texel of the geometry target (RGBA32_UINT, frame.glsl's ink_geometry): x the view
-/// normal's x and y as halves, y its z as a half, z the id-target value, w the view depth's
+/// normal's x and y as snorm16, y its z as snorm16, z the id-target value, w the view depth's
 /// float bits. Cleared to zero: the background has id 0.
 struct GeometryTexel {
     glm::vec3 normal{0.0f}; ///< view-space, unit length on objects
