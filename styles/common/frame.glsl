@@ -50,17 +50,33 @@ struct ObjectData {
 #define INK_ID_OBJECT_BITS 22u
 #define INK_ID_OBJECT_MASK 0x3FFFFFu
 
-// The geometry target (RGBA32_UINT, render::GeometryTexel): x the view normal's x and y as
-// snorm16, y its z, z the id (above), w the view depth's float bits; zero on the background. One
-// attachment for the scene to write and one fetch per tap for the edge pass. (Halves cost the
-// scene pass 20 M more instructions a frame at 1280 x 720 on lavapipe than snorm16.)
-uvec4 ink_geometry(vec3 view_normal, float view_depth, uint id) {
-    return uvec4(packSnorm2x16(view_normal.xy), packSnorm2x16(vec2(view_normal.z, 0.0)), id,
-                 floatBitsToUint(view_depth));
+// The geometry target (RG32_UINT, render::GeometryTexel): x the id (above); y the view normal
+// in octahedral form as two snorm8 (bits 16-31) and the view depth's upper 16 float bits,
+// rounded (bits 0-15: 8 bits of mantissa, 0.2 % of the depth at most). Zero on the background.
+// Eight bytes: lavapipe clears and writes them as fast as one RGBA16F target, where a 16-byte
+// texel is cleared pixel by pixel (docs/perf.md). One fetch per tap for the edge pass.
+vec2 ink_oct_encode(vec3 n) {
+    vec2 p = n.xy / (abs(n.x) + abs(n.y) + abs(n.z));
+    vec2 s = vec2(p.x >= 0.0 ? 1.0 : -1.0, p.y >= 0.0 ? 1.0 : -1.0);
+    return n.z < 0.0 ? (1.0 - abs(p.yx)) * s : p;
 }
+
+vec3 ink_oct_decode(vec2 e) {
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    float t = max(-n.z, 0.0);
+    n.xy += vec2(n.x >= 0.0 ? -t : t, n.y >= 0.0 ? -t : t);
+    return normalize(n);
+}
+
+uvec2 ink_geometry(vec3 view_normal, float view_depth, uint id) {
+    uint normal = packSnorm4x8(vec4(ink_oct_encode(view_normal), 0.0, 0.0)) << 16;
+    return uvec2(id, normal | ((floatBitsToUint(view_depth) + 0x8000u) >> 16));
+}
+
 // xyz the view normal, w the view depth.
-vec4 ink_geometry_normal_depth(uvec4 g) {
-    return vec4(unpackSnorm2x16(g.x), unpackSnorm2x16(g.y).x, uintBitsToFloat(g.w));
+vec4 ink_geometry_normal_depth(uvec2 g) {
+    vec2 e = unpackSnorm4x8(g.y >> 16).xy;
+    return vec4(ink_oct_decode(e), uintBitsToFloat(g.y << 16));
 }
 
 layout(set = 0, binding = 1, std430) readonly buffer Objects {

@@ -11,7 +11,7 @@ layout(location = 3) in vec2 v_uv;
 layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
-layout(location = 1) out uvec4 o_geometry; // view normal, view depth, id (frame.glsl)
+layout(location = 1) out uvec2 o_geometry; // view normal, view depth, id (frame.glsl)
 
 // Specialisation constant 10: alpha-tested material (glTF alphaMode MASK): fragments whose
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their

@@ -104,8 +104,8 @@ vec4 narrow_line(Centre c, float depth_c) {
     float owner_depth = 0.0;
     for (int i = 0; i < 4; ++i) {
         ivec2 q = clamped(g_p + CROSS[i]);
-        uvec4 g_q = texelFetch(u_geometry, q, 0);
-        uint id_q = g_q.z;
+        uvec2 g_q = texelFetch(u_geometry, q, 0).xy;
+        uint id_q = g_q.x;
         vec4 nd_q = ink_geometry_normal_depth(g_q);
         any = across(c, q, id_q, nd_q) || any;
         bool first = owner == 0u && wants_edges(id_q);
@@ -131,8 +131,8 @@ vec4 wide_object_line(Centre c, float depth_c) {
             float coverage = clamp(h + 1.0 - length(vec2(x, y)), 0.0, 1.0);
             if ((x != 0 || y != 0) && coverage > best) {
                 ivec2 q = clamped(g_p + ivec2(x, y));
-                uvec4 g_q = texelFetch(u_geometry, q, 0);
-                if (across(c, q, g_q.z, ink_geometry_normal_depth(g_q))) {
+                uvec2 g_q = texelFetch(u_geometry, q, 0).xy;
+                if (across(c, q, g_q.x, ink_geometry_normal_depth(g_q))) {
                     best = coverage;
                 }
             }
@@ -153,12 +153,12 @@ vec4 wide_background_line() {
                 continue;
             }
             ivec2 q = clamped(g_p + ivec2(x, y));
-            uvec4 g_q = texelFetch(u_geometry, q, 0);
-            uint id_q = g_q.z;
+            uvec2 g_q = texelFetch(u_geometry, q, 0).xy;
+            uint id_q = g_q.x;
             if (!wants_edges(id_q)) {
                 continue;
             }
-            float h = 0.5 * line_width(look(id_q), uintBitsToFloat(g_q.w));
+            float h = 0.5 * line_width(look(id_q), ink_geometry_normal_depth(g_q).w);
             float coverage = clamp(h + 1.0 - dist, 0.0, 1.0);
             if (coverage > best) {
                 best = coverage;
@@ -194,7 +194,7 @@ vec4 colour_line(uint id_c) {
         for (int j = -1; j <= 1 && owner == 0u; ++j) {
             for (int i = -1; i <= 1 && owner == 0u; ++i) {
                 ivec2 q = clamped(g_p + ivec2(i, j) * v_radius);
-                uint id_q = texelFetch(u_geometry, q, 0).z;
+                uint id_q = texelFetch(u_geometry, q, 0).x;
                 if (wants_edges(id_q)) {
                     owner = id_q;
                     at = q;
@@ -206,7 +206,7 @@ vec4 colour_line(uint id_c) {
         }
     }
     vec4 owner_look = look(owner);
-    float w = line_width(owner_look, uintBitsToFloat(texelFetch(u_geometry, at, 0).w));
+    float w = line_width(owner_look, uintBitsToFloat(texelFetch(u_geometry, at, 0).y << 16));
     int k = max(1, int(round(0.5 * w)));
     float l[9];
     for (int j = 0; j < 3; ++j) {
@@ -227,8 +227,8 @@ vec4 colour_line(uint id_c) {
 void main() {
     g_p = ivec2(gl_FragCoord.xy);
     g_last = textureSize(u_geometry, 0) - 1;
-    uvec4 g_c = texelFetch(u_geometry, g_p, 0);
-    uint id_c = g_c.z;
+    uvec2 g_c = texelFetch(u_geometry, g_p, 0).xy;
+    uint id_c = g_c.x;
     // An object without edges gets no line, not even from a neighbour that has them.
     if (id_c != 0u && !wants_edges(id_c)) {
         discard;

@@ -12,7 +12,7 @@ layout(location = 2) flat in uint v_object;
 layout(location = 3) flat in uint v_id;
 
 layout(location = 0) out vec4 o_color;
-layout(location = 1) out uvec4 o_geometry;
+layout(location = 1) out uvec2 o_geometry;
 
 layout(constant_id = 11) const bool WRITE_NORMAL = false;
 layout(constant_id = 12) const bool WRITE_ID = false;

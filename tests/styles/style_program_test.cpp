@@ -144,7 +144,7 @@ TEST_F(StylePrograms, TargetBitsSelectTheWrittenTargets) {
     const auto all = render::scene_pipeline_base(key, m_library.targets());
     EXPECT_EQ(all.color_count, 2u) << "normal and id share the geometry target";
     EXPECT_EQ(all.color_formats[1], m_library.targets().geometry);
-    EXPECT_EQ(all.color_formats[1], gpu::Format::RGBA32Uint);
+    EXPECT_EQ(all.color_formats[1], gpu::Format::RG32Uint);
     EXPECT_EQ(constant(all, render::SPEC_WRITE_NORMAL), 1u);
     EXPECT_EQ(constant(all, render::SPEC_WRITE_ID), 1u);
     key.targets = render::TARGET_ID;

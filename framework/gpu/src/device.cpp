@@ -30,6 +30,8 @@ VkFormat to_vk(Format format) {
         return VK_FORMAT_R16G16B16A16_SFLOAT;
     case Format::R32Uint:
         return VK_FORMAT_R32_UINT;
+    case Format::RG32Uint:
+        return VK_FORMAT_R32G32_UINT;
     case Format::RGBA32Uint:
         return VK_FORMAT_R32G32B32A32_UINT;
     case Format::D32Float:
@@ -54,6 +56,8 @@ Format from_vk(VkFormat format) {
         return Format::RGBA16Float;
     case VK_FORMAT_R32_UINT:
         return Format::R32Uint;
+    case VK_FORMAT_R32G32_UINT:
+        return Format::RG32Uint;
     case VK_FORMAT_R32G32B32A32_UINT:
         return Format::RGBA32Uint;
     case VK_FORMAT_D32_SFLOAT:

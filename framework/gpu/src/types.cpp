@@ -20,6 +20,7 @@ std::uint32_t format_bytes(Format format) {
     case Format::D32Float:
         return 4;
     case Format::RGBA16Float:
+    case Format::RG32Uint:
         return 8;
     case Format::RGBA32Uint:
         return 16;
@@ -45,6 +46,8 @@ const char* format_name(Format format) {
         return "rgba16f";
     case Format::R32Uint:
         return "r32ui";
+    case Format::RG32Uint:
+        return "rg32ui";
     case Format::RGBA32Uint:
         return "rgba32ui";
     case Format::D32Float:

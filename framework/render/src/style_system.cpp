@@ -88,13 +88,21 @@ ObjectData object_data(const scene::Outline* outline, const MaterialInfo& materi
 } // namespace
 
 GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index) {
-    std::uint32_t words[4];
+    std::uint32_t words[2];
     std::memcpy(words, bytes + index * sizeof(words), sizeof(words));
     GeometryTexel t;
-    const glm::vec2 xy = glm::unpackSnorm2x16(words[0]);
-    t.normal = glm::vec3(xy, glm::unpackSnorm2x16(words[1]).x);
-    t.id = words[2];
-    std::memcpy(&t.depth, &words[3], sizeof(t.depth));
+    t.id = words[0];
+    // frame.glsl's ink_oct_decode.
+    const auto byte = [](std::uint32_t v) { return static_cast<std::int8_t>(v & 0xffu); };
+    const glm::vec2 e =
+        glm::clamp(glm::vec2(byte(words[1] >> 16), byte(words[1] >> 24)) / 127.0f, -1.0f, 1.0f);
+    glm::vec3 n(e, 1.0f - std::abs(e.x) - std::abs(e.y));
+    const float fold = std::max(-n.z, 0.0f);
+    n.x += n.x >= 0.0f ? -fold : fold;
+    n.y += n.y >= 0.0f ? -fold : fold;
+    t.normal = n == glm::vec3(0.0f) ? n : glm::normalize(n);
+    const std::uint32_t depth_bits = words[1] << 16;
+    std::memcpy(&t.depth, &depth_bits, sizeof(t.depth));
     return t;
 }
 

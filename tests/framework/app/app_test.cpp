@@ -94,7 +94,7 @@ TEST_F(AppTest, RendersEntitiesAndWritesTheirIds) {
     ASSERT_TRUE(m_app->run(3));
     const gpu::HostImage ids = read(m_app->renderer().targets().geometry);
     std::set<std::uint32_t> seen;
-    for (std::size_t i = 0; i < ids.bytes.size() / 16; ++i) {
+    for (std::size_t i = 0; i < std::size_t{ids.width} * ids.height; ++i) {
         seen.insert(entity_id(id_at(ids, i)));
     }
     EXPECT_EQ(seen, (std::set<std::uint32_t>{0u, a.index() + 1, b.index() + 1}));

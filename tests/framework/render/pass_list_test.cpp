@@ -74,7 +74,7 @@ TEST_F(PassList, TargetsAreWrittenOnlyWhenARunningPassReadsThem) {
     auto geometry = gpu::read_image(device(), m_renderer->targets().geometry);
     ASSERT_TRUE(geometry);
     std::size_t torus = 0;
-    for (std::size_t i = 0; i < geometry->bytes.size() / 16; ++i) {
+    for (std::size_t i = 0; i < std::size_t{geometry->width} * geometry->height; ++i) {
         const render::GeometryTexel t = render::geometry_texel(geometry->bytes.data(), i);
         const bool on_torus = t.id == 1u;
         torus += on_torus ? 1 : 0;

@@ -8,6 +8,7 @@
 #include <ink/render/camera.hpp>
 #include <ink/render/procedural.hpp>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -267,14 +268,24 @@ TEST_P(CelBandsSphere, ShowsExactlyTheConfiguredBandsWhereTheLightSaysSo) {
                 continue;
             }
             ++band_pixels[static_cast<std::size_t>(band)];
-            // The band the CPU reference picks from this pixel's normal (read back at half
-            // precision, so pixels within 0.02 of a threshold may go either way).
+            // The band the CPU reference picks from this pixel's normal. The geometry target
+            // holds normals within 0.94 degrees (octahedral, two snorm8): a pixel whose normal
+            // could select another band within 1 degree, or lies within 0.02 of a threshold,
+            // may go either way.
             const glm::vec3 n = glm::normalize(view_to_world * f.view_normal(x, y));
-            const float intensity =
-                styles::color::band_intensity(glm::vec3(std::max(glm::dot(n, to_light), 0.0f)));
-            const bool near_threshold = std::any_of(
-                style.params.thresholds.begin(), style.params.thresholds.begin() + (bands - 1),
-                [&](float t) { return std::abs(intensity - t) < 0.02f; });
+            const float angle = std::acos(std::clamp(glm::dot(n, to_light), -1.0f, 1.0f));
+            const auto intensity_at = [&](float a) {
+                const float ndl = std::cos(std::clamp(a, 0.0f, glm::pi<float>()));
+                return styles::color::band_intensity(glm::vec3(std::max(ndl, 0.0f)));
+            };
+            const float intensity = intensity_at(angle);
+            const float step = glm::radians(1.0f);
+            const bool near_threshold =
+                styles::color::band_index(intensity_at(angle - step), thresholds, bands) !=
+                    styles::color::band_index(intensity_at(angle + step), thresholds, bands) ||
+                std::any_of(style.params.thresholds.begin(),
+                            style.params.thresholds.begin() + (bands - 1),
+                            [&](float t) { return std::abs(intensity - t) < 0.02f; });
             if (!near_threshold &&
                 styles::color::band_index(intensity, thresholds, bands) != band) {
                 ++wrong_band;

@@ -43,7 +43,7 @@ class MaskTest : public OutlineTest {
         auto ids = gpu::read_image(m_app->device(), m_app->renderer().targets().geometry);
         EXPECT_TRUE(ids);
         const auto& objects = m_app->world().resource<render::FrameScene>().draws.objects;
-        std::vector<std::uint32_t> out(ids->bytes.size() / 16);
+        std::vector<std::uint32_t> out(std::size_t{ids->width} * ids->height);
         for (std::size_t i = 0; i < out.size(); ++i) {
             const std::uint32_t v = render::geometry_texel(ids->bytes.data(), i).id;
             const std::uint32_t object = render::id_target_object(v);

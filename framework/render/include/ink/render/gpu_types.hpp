@@ -107,15 +107,16 @@ constexpr std::uint32_t id_target_object(std::uint32_t value) {
 constexpr std::uint32_t id_target_tag(std::uint32_t value) {
     return value >> ID_OBJECT_BITS;
 }
-/// One texel of the geometry target (RGBA32_UINT, frame.glsl's ink_geometry): x the view
-/// normal's x and y as snorm16, y its z as snorm16, z the id-target value, w the view depth's
-/// float bits. Cleared to zero: the background has id 0.
+/// One texel of the geometry target (RG32_UINT, frame.glsl's ink_geometry): x the id-target
+/// value; y the view normal in octahedral form as two snorm8 (bits 16-31) and the view depth's
+/// upper 16 float bits (bits 0-15, rounded: within 0.2 %). Cleared to zero: the background has
+/// id 0.
 struct GeometryTexel {
     glm::vec3 normal{0.0f}; ///< view-space, unit length on objects
     float depth = 0.0f;     ///< view depth (distance along the view axis)
     std::uint32_t id = 0;   ///< id_target_value
 };
-/// Texel `index` of a geometry target read back (gpu::read_image: 16 bytes a texel).
+/// Texel `index` of a geometry target read back (gpu::read_image: 8 bytes a texel).
 GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index);
 
 /// `ids_w` with its tag replaced by `tag` (at most ID_TAG_MAX).

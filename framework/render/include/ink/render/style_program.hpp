@@ -27,7 +27,7 @@ struct SceneTargets {
     gpu::Format color = gpu::Format::RGBA8Unorm; ///< display-referred colour
     /// View normal, view depth and id in one texel (render::GeometryTexel): one attachment
     /// to write and one fetch per tap for a pass that reads them.
-    gpu::Format geometry = gpu::Format::RGBA32Uint;
+    gpu::Format geometry = gpu::Format::RG32Uint;
     gpu::Format depth = gpu::Format::D32Float;
 };
 
