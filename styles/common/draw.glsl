@@ -13,7 +13,7 @@ layout(push_constant) uniform DrawConstants {
     vec4 uv_transform; // xy offset, zw scale
     uint id;           // the id-target value: ObjectData index + 1, tag (render::id_target_value)
     float alpha_cutoff;
-    vec2 style;        // objects[object].style[0].xy: what a style reads most, once per draw
+    vec2 style;        // the object's style[0].xy: what a style reads most, once per draw
 } draw;
 
 #endif

@@ -45,10 +45,15 @@ struct ObjectData {
 #define INK_OUTLINE_EDGES 2u
 #define INK_OUTLINE_WORLD 4u
 
-// The id target: ObjectData index + 1 (0 background) in the low INK_ID_OBJECT_BITS, the object's
+// An object's id (the geometry target's x): ObjectData index + 1 (0 background) in the low INK_ID_OBJECT_BITS, the object's
 // tag (the top bits of ids.w, set by a pass: render::ID_TAG_BITS) above them.
 #define INK_ID_OBJECT_BITS 22u
 #define INK_ID_OBJECT_MASK 0x3FFFFFu
+
+// render::id_target_value: the id of ObjectData `index` whose ids.w is `ids_w`.
+uint ink_id(uint index, uint ids_w) {
+    return ((index + 1u) & INK_ID_OBJECT_MASK) | (ids_w & ~INK_ID_OBJECT_MASK);
+}
 
 // The geometry target (RG32_UINT, render::GeometryTexel): x the id (above); y the view normal
 // in octahedral form as two snorm8 (bits 16-31) and the view depth's upper 16 float bits,
@@ -73,10 +78,14 @@ uvec2 ink_geometry(vec3 view_normal, float view_depth, uint id) {
     return uvec2(id, normal | ((floatBitsToUint(view_depth) + 0x8000u) >> 16));
 }
 
+float ink_geometry_depth(uvec2 g) {
+    return uintBitsToFloat(g.y << 16);
+}
+
 // xyz the view normal, w the view depth.
 vec4 ink_geometry_normal_depth(uvec2 g) {
     vec2 e = unpackSnorm4x8(g.y >> 16).xy;
-    return vec4(ink_oct_decode(e), uintBitsToFloat(g.y << 16));
+    return vec4(ink_oct_decode(e), ink_geometry_depth(g));
 }
 
 layout(set = 0, binding = 1, std430) readonly buffer Objects {

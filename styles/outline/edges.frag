@@ -4,12 +4,11 @@
 // them. Inputs: set 2 binding 0 the scene colour (display-referred), 1 the geometry target
 // (frame.glsl ink_geometry: view normal, view depth, and the id: ObjectData index + 1, 0 =
 // background, and above it the object's tag: its line look, 0 for an object without edges),
-// one fetch per tap; set 3 the looks by tag
-// (EdgePass::looks: rgb colour, w width, negative in world units); the per-frame values as
-// edges.vert's flat varyings. Specialisation constants: 0 OUTPUT_SRGB
-// (the output encodes on write, so the display-referred line colour is decoded first), 1 METHOD
-// (0 depth + normal, 1 Sobel on the colour image), 2 WIDE (0: lines up to 2 px, the 4
-// neighbours only; 1: every tap within v_radius).
+// one fetch per tap; set 3 the looks by tag (EdgePass::looks: rgb colour, w width, negative in
+// world units); the per-frame values as edges.vert's flat varyings. Specialisation constants:
+// 0 OUTPUT_SRGB (the output encodes on write, so the display-referred line colour is decoded
+// first), 1 METHOD (0 depth + normal, 1 Sobel on the colour image), 2 WIDE (0: lines up to 2 px,
+// the 4 neighbours only; 1: every tap within v_radius).
 //
 // lavapipe runs both sides of every branch (as masks) and reads buffers with a gather per lane,
 // so the shader is written for that: one set of taps serves object and background pixels, the
@@ -158,7 +157,7 @@ vec4 wide_background_line() {
             if (!wants_edges(id_q)) {
                 continue;
             }
-            float h = 0.5 * line_width(look(id_q), ink_geometry_normal_depth(g_q).w);
+            float h = 0.5 * line_width(look(id_q), ink_geometry_depth(g_q));
             float coverage = clamp(h + 1.0 - dist, 0.0, 1.0);
             if (coverage > best) {
                 best = coverage;
@@ -206,7 +205,7 @@ vec4 colour_line(uint id_c) {
         }
     }
     vec4 owner_look = look(owner);
-    float w = line_width(owner_look, uintBitsToFloat(texelFetch(u_geometry, at, 0).y << 16));
+    float w = line_width(owner_look, ink_geometry_depth(texelFetch(u_geometry, at, 0).xy));
     int k = max(1, int(round(0.5 * w)));
     float l[9];
     for (int j = 0; j < 3; ++j) {

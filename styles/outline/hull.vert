@@ -14,7 +14,7 @@ layout(location = 3) in vec2 a_uv;
 layout(location = 0) out vec3 v_view_normal;
 layout(location = 1) out float v_view_depth;
 layout(location = 2) flat out uint v_object;
-layout(location = 3) flat out uint v_id; // the id target's value (frame.glsl)
+layout(location = 3) flat out uint v_id; // the object's id (frame.glsl ink_id)
 
 // The hull sits this fraction of its view distance farther away than the surface it comes from:
 // it then never wins the depth test against its own object's front faces near the silhouette,
@@ -61,6 +61,6 @@ void main() {
     v_view_normal = n_view;
     v_view_depth = -view.z;
     v_object = i;
-    v_id = ((i + 1u) & INK_ID_OBJECT_MASK) | (objects[i].ids.w & ~INK_ID_OBJECT_MASK);
+    v_id = ink_id(i, objects[i].ids.w);
     gl_Position = clip;
 }

@@ -32,8 +32,6 @@ VkFormat to_vk(Format format) {
         return VK_FORMAT_R32_UINT;
     case Format::RG32Uint:
         return VK_FORMAT_R32G32_UINT;
-    case Format::RGBA32Uint:
-        return VK_FORMAT_R32G32B32A32_UINT;
     case Format::D32Float:
         return VK_FORMAT_D32_SFLOAT;
     }
@@ -58,8 +56,6 @@ Format from_vk(VkFormat format) {
         return Format::R32Uint;
     case VK_FORMAT_R32G32_UINT:
         return Format::RG32Uint;
-    case VK_FORMAT_R32G32B32A32_UINT:
-        return Format::RGBA32Uint;
     case VK_FORMAT_D32_SFLOAT:
         return Format::D32Float;
     default:

@@ -22,8 +22,6 @@ std::uint32_t format_bytes(Format format) {
     case Format::RGBA16Float:
     case Format::RG32Uint:
         return 8;
-    case Format::RGBA32Uint:
-        return 16;
     }
     return 0;
 }
@@ -48,8 +46,6 @@ const char* format_name(Format format) {
         return "r32ui";
     case Format::RG32Uint:
         return "rg32ui";
-    case Format::RGBA32Uint:
-        return "rgba32ui";
     case Format::D32Float:
         return "d32";
     }

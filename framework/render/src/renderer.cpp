@@ -84,11 +84,7 @@ Renderer::~Renderer() {
         if (f.uniforms.valid()) {
             m_device.destroy(f.uniforms);
         }
-        if (f.objects.valid()) {
-            m_device.destroy(f.objects);
-            m_device.destroy(f.object_uniforms);
-            m_device.destroy(f.object_set);
-        }
+        destroy_object_buffers(f);
     }
     for (gpu::ImageId i : {m_targets.color, m_targets.geometry, m_targets.depth}) {
         if (i.valid()) {
@@ -251,24 +247,27 @@ Result<void> Renderer::ensure_object_capacity(FrameBuffers& frame, std::size_t c
     if (frame.object_capacity >= count) {
         return {};
     }
-    if (frame.objects.valid()) {
-        m_device.destroy(frame.objects);
-        m_device.destroy(frame.object_uniforms);
-        m_device.destroy(frame.object_set);
-    }
+    destroy_object_buffers(frame);
     const std::uint64_t capacity = std::max<std::uint64_t>(64, count + count / 2);
-    auto sb = m_device.create_buffer(
-        {capacity * sizeof(ObjectData), gpu::BUFFER_STORAGE, gpu::MemoryUsage::Upload, "objects"});
+    // Where the device's uniform offset alignment divides sizeof(ObjectData) (lavapipe: 16), the
+    // storage buffer's array is also the per-draw uniform blocks; elsewhere they are a copy.
+    const bool shared = object_stride() == sizeof(ObjectData);
+    auto sb = m_device.create_buffer({capacity * sizeof(ObjectData),
+                                      gpu::BUFFER_STORAGE | (shared ? gpu::BUFFER_UNIFORM : 0u),
+                                      gpu::MemoryUsage::Upload, "objects"});
     if (!sb) {
         return sb.error();
     }
     frame.objects = *sb;
-    auto ub = m_device.create_buffer({capacity * object_stride(), gpu::BUFFER_UNIFORM,
-                                      gpu::MemoryUsage::Upload, "object uniforms"});
-    if (!ub) {
-        return ub.error();
+    frame.object_uniforms = *sb;
+    if (!shared) {
+        auto ub = m_device.create_buffer({capacity * object_stride(), gpu::BUFFER_UNIFORM,
+                                          gpu::MemoryUsage::Upload, "object uniforms"});
+        if (!ub) {
+            return ub.error();
+        }
+        frame.object_uniforms = *ub;
     }
-    frame.object_uniforms = *ub;
     const gpu::SetWrite write =
         gpu::SetWrite::of_buffer(0, frame.object_uniforms, 0, sizeof(ObjectData));
     auto set = m_device.create_set(gpu::SET_OBJECT, std::span(&write, 1));
@@ -278,6 +277,21 @@ Result<void> Renderer::ensure_object_capacity(FrameBuffers& frame, std::size_t c
     frame.object_set = *set;
     frame.object_capacity = capacity;
     return {};
+}
+
+void Renderer::destroy_object_buffers(FrameBuffers& frame) {
+    if (!frame.objects.valid()) {
+        return;
+    }
+    if (frame.object_uniforms != frame.objects) {
+        m_device.destroy(frame.object_uniforms);
+    }
+    m_device.destroy(frame.objects);
+    m_device.destroy(frame.object_set);
+    frame.objects = {};
+    frame.object_uniforms = {};
+    frame.object_set = {};
+    frame.object_capacity = 0;
 }
 
 std::uint32_t Renderer::object_stride() const {
@@ -456,10 +470,12 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameScene& frame, gp
     if (!frame.draws.objects.empty()) {
         std::memcpy(m_device.mapped(buffers.objects), frame.draws.objects.data(),
                     frame.draws.objects.size() * sizeof(ObjectData));
-        auto* uniforms = static_cast<std::byte*>(m_device.mapped(buffers.object_uniforms));
-        const std::uint32_t stride = object_stride();
-        for (std::size_t i = 0; i < frame.draws.objects.size(); ++i) {
-            std::memcpy(uniforms + i * stride, &frame.draws.objects[i], sizeof(ObjectData));
+        if (buffers.object_uniforms != buffers.objects) {
+            auto* uniforms = static_cast<std::byte*>(m_device.mapped(buffers.object_uniforms));
+            const std::uint32_t stride = object_stride();
+            for (std::size_t i = 0; i < frame.draws.objects.size(); ++i) {
+                std::memcpy(uniforms + i * stride, &frame.draws.objects[i], sizeof(ObjectData));
+            }
         }
     }
 

@@ -31,7 +31,6 @@ enum class Format : std::uint8_t {
     RGBA16Float,
     R32Uint,
     RG32Uint,
-    RGBA32Uint,
     D32Float,
 };
 
@@ -39,7 +38,7 @@ enum class Format : std::uint8_t {
 std::uint32_t format_bytes(Format format);
 /// Whether a format holds unsigned integers (cleared with LoadOp's clear_uint, never blended).
 constexpr bool is_integer(Format format) {
-    return format == Format::R32Uint || format == Format::RG32Uint || format == Format::RGBA32Uint;
+    return format == Format::R32Uint || format == Format::RG32Uint;
 }
 /// Whether a format is a depth format.
 constexpr bool is_depth(Format format) {

@@ -31,8 +31,9 @@ struct FrameScene {
     std::vector<GpuLight> lights;
     FramePlan plan;
     /// Scene targets (TargetBits) written even when no pass reads them: for a caller that reads
-    /// them back (tests, picking the object under a cursor: the id target holds the ObjectData
-    /// index + 1, and that object's ids.x is its entity's index + 1).
+    /// them back (tests, picking the object under a cursor: the geometry target's id holds the
+    /// ObjectData index + 1, render::id_target_object, and that object's ids.x is its entity's
+    /// index + 1).
     std::uint8_t extra_targets = 0;
     float time = 0.0f;                             ///< seconds, for styles that animate
     float shininess = 32.0f;                       ///< Phong exponent of the paper's lighting

@@ -44,8 +44,9 @@ struct ObjectData {
     glm::vec4 base_color{1.0f};
     glm::vec4 emissive{0.0f}; ///< w = 1 for unlit
     glm::vec4 uv_transform{0.0f, 0.0f, 1.0f, 1.0f};
-    /// x entity index + 1 (the id target holds this object's index + 1), y flags (OBJECT_*),
-    /// z alpha cutoff bits, w outline flags (OUTLINE_*)
+    /// x entity index + 1 (the geometry target's id holds this object's index + 1), y flags
+    /// (OBJECT_*), z alpha cutoff bits, w outline flags (OUTLINE_*) and the id tag (top
+    /// ID_TAG_BITS, with_id_tag)
     glm::uvec4 ids{0u};
     glm::vec4 outline{0.0f}; ///< rgb display-referred colour, w width (pixels or world units)
     StyleData style{};       ///< the style's own data
@@ -82,11 +83,11 @@ inline constexpr std::uint32_t OUTLINE_HULL = 1u << 0;  ///< inverted hull
 inline constexpr std::uint32_t OUTLINE_EDGES = 1u << 1; ///< image-space edges
 inline constexpr std::uint32_t OUTLINE_WORLD = 1u << 2; ///< width in world units, else pixels
 
-/// The id target (R32_UINT) holds an object's ObjectData index + 1 (0: background) in its low
-/// ID_OBJECT_BITS and the object's tag above them. The tag is ObjectData::ids.w's top ID_TAG_BITS,
-/// which a pass may set in prepare() for a pass after the scene to read per pixel without a
-/// buffer read: the edge pass tags each object that asks for edges with its line look (0: none).
-/// Objects past ID_OBJECT_MASK in one frame share ids.
+/// An object's id (the geometry target's x, GeometryTexel::id) holds its ObjectData index + 1
+/// (0: background) in the low ID_OBJECT_BITS and the object's tag above them. The tag is
+/// ObjectData::ids.w's top ID_TAG_BITS, which a pass may set in prepare() for a pass after the
+/// scene to read per pixel without a buffer read: the edge pass tags each object that asks for
+/// edges with its line look (0: none). Objects past ID_OBJECT_MASK in one frame share ids.
 inline constexpr std::uint32_t ID_TAG_BITS = 10;
 inline constexpr std::uint32_t ID_OBJECT_BITS = 32 - ID_TAG_BITS;
 inline constexpr std::uint32_t ID_OBJECT_MASK = (1u << ID_OBJECT_BITS) - 1u;
@@ -107,6 +108,10 @@ constexpr std::uint32_t id_target_object(std::uint32_t value) {
 constexpr std::uint32_t id_target_tag(std::uint32_t value) {
     return value >> ID_OBJECT_BITS;
 }
+/// `ids_w` with its tag replaced by `tag` (at most ID_TAG_MAX).
+constexpr std::uint32_t with_id_tag(std::uint32_t ids_w, std::uint32_t tag) {
+    return (ids_w & ID_OBJECT_MASK) | (tag << ID_OBJECT_BITS);
+}
 /// One texel of the geometry target (RG32_UINT, frame.glsl's ink_geometry): x the id-target
 /// value; y the view normal in octahedral form as two snorm8 (bits 16-31) and the view depth's
 /// upper 16 float bits (bits 0-15, rounded: within 0.2 %). Cleared to zero: the background has
@@ -118,10 +123,5 @@ struct GeometryTexel {
 };
 /// Texel `index` of a geometry target read back (gpu::read_image: 8 bytes a texel).
 GeometryTexel geometry_texel(const std::uint8_t* bytes, std::size_t index);
-
-/// `ids_w` with its tag replaced by `tag` (at most ID_TAG_MAX).
-constexpr std::uint32_t with_id_tag(std::uint32_t ids_w, std::uint32_t tag) {
-    return (ids_w & ID_OBJECT_MASK) | (tag << ID_OBJECT_BITS);
-}
 
 } // namespace ink::render

@@ -134,13 +134,15 @@ class Renderer {
         gpu::BufferId uniforms;
         gpu::BufferId objects;
         /// The same ObjectData, object_stride() apart, read as one uniform block per draw
-        /// (set 3, object_set).
+        /// (set 3, object_set): `objects` itself when the stride is sizeof(ObjectData).
         gpu::BufferId object_uniforms;
         gpu::DescriptorSetId object_set;
         std::uint64_t object_capacity = 0;
     };
     Result<void> ensure_targets(gpu::Extent extent, std::uint8_t scene_targets, bool color);
     Result<void> ensure_object_capacity(FrameBuffers& frame, std::size_t count);
+    /// Destroys a frame slot's object buffers and set (deferred), keeping its uniforms.
+    void destroy_object_buffers(FrameBuffers& frame);
     [[nodiscard]] std::size_t scene_index() const;
     /// sizeof(ObjectData) rounded up to the device's uniform offset alignment.
     [[nodiscard]] std::uint32_t object_stride() const;

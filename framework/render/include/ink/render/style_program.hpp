@@ -132,7 +132,7 @@ class StyleProgram {
 inline constexpr std::uint32_t SPEC_ALPHA_MASK = 10;
 /// Specialisation constant id of surface.glsl's WRITE_NORMAL (the normal target is written).
 inline constexpr std::uint32_t SPEC_WRITE_NORMAL = 11;
-/// Specialisation constant id of surface.glsl's WRITE_ID (the object-id target is written).
+/// Specialisation constant id of surface.glsl's WRITE_ID (the geometry target's id is written).
 inline constexpr std::uint32_t SPEC_WRITE_ID = 12;
 /// Specialisation constant id of surface.glsl's TEXTURED (the base colour texture is sampled).
 inline constexpr std::uint32_t SPEC_TEXTURED = 13;
