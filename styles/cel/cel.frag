@@ -25,11 +25,11 @@ void main() {
     vec3 n = surface_normal();
     // Fields are read one by one: copying the whole ObjectData costs every fragment a 272-byte
     // load on drivers that do not drop the unused part.
-    vec4 emissive = draw.emissive;
+    vec4 emissive = v_emissive;
     LightSum light = LightSum(vec3(0.0), vec3(0.0));
     if (!UNLIT) {
         light = surface_light(n);
     }
     o_color = vec4(cel_shade(base, emissive, light, 1.0, 0), base.a);
-    write_gbuffer(n);
+    write_gbuffer();
 }

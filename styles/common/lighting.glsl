@@ -11,12 +11,44 @@
 // uniforms: Mesa 22.3's lavapipe "inlines" uniform values that control loops and recompiles the
 // fragment shader with them at every command buffer, leaking the old code (about 650 KB a frame) and costing milliseconds.
 // The vertex shader reads the count and passes it as a flat varying (docs/perf.md, "Soak").
+// Specialisation constant 19, FLAT_LIGHTS: the first FLAT_LIGHTS lights come from flat varyings
+// (varyings.glsl), set only with a known count (the loop unrolls, so each index is a constant).
 #ifndef INK_LIGHTING_GLSL
 #define INK_LIGHTING_GLSL
+
+#ifndef INK_VARYING
+#define INK_VARYING in // a fragment shader; mesh.vert defines it as out
+#endif
+#include "varyings.glsl"
 
 layout(constant_id = 14) const int LIGHT_COUNT = -1;
 layout(constant_id = 15) const uint LIGHT_TYPES = 0u;
 layout(constant_id = 16) const bool LIGHT_SPECULAR = true;
+layout(constant_id = 19) const int FLAT_LIGHTS = 0;
+
+// Light i as in GpuLight, but from the flat varyings when the vertex shader passed it (there a
+// directional or spot light's direction is already normalised).
+// Light i as in GpuLight, but with the fields varyings.glsl carries from the flat varyings when
+// the vertex shader passed it (the loop is unrolled, so i and the type are constants and the
+// unused uniform loads are dropped). The direction is normalised.
+GpuLight frame_light(int i) {
+    GpuLight light = frame.lights[i];
+    light.direction.xyz = normalize(light.direction.xyz);
+    if (LIGHT_COUNT >= 0 && i < FLAT_LIGHTS) {
+        vec4 a = i == 0 ? v_light0_a : v_light1_a;
+        vec4 b = i == 0 ? v_light0_b : v_light1_b;
+        vec4 c = i == 0 ? v_light0_c : v_light1_c;
+        if (int((LIGHT_TYPES >> (2 * i)) & 3u) == INK_LIGHT_DIRECTIONAL) {
+            light.direction.xyz = a.xyz;
+        } else {
+            light.position.xyz = a.xyz;
+        }
+        light.diffuse = vec4(b.rgb, a.w);
+        light.specular.w = b.w;
+        light.ambient = c;
+    }
+    return light;
+}
 
 // Light arriving at a surface point, split so styles can use the diffuse part alone.
 struct LightSum {
@@ -27,15 +59,15 @@ struct LightSum {
 LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
     LightSum sum = LightSum(vec3(0.0), vec3(0.0));
     count = LIGHT_COUNT >= 0 ? LIGHT_COUNT : count;
-    float shininess = frame.params.y;
+    float shininess = v_draw.w;
     for (int i = 0; i < count; ++i) {
-        GpuLight light = frame.lights[i];
+        GpuLight light = frame_light(i);
         int type = LIGHT_COUNT >= 0 ? int((LIGHT_TYPES >> (2 * i)) & 3u) : int(light.position.w);
         vec3 l;
         float dfo = 1.0;
         float cone = 1.0;
         if (type == INK_LIGHT_DIRECTIONAL) {
-            l = -normalize(light.direction.xyz);
+            l = -light.direction.xyz;
         } else {
             vec3 to_light = light.position.xyz - world_pos;
             float r2 = max(dot(to_light, to_light), 1e-8);
@@ -46,7 +78,7 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
                 dfo = 0.0;
             }
             if (type == INK_LIGHT_SPOT) {
-                float c = dot(-l, normalize(light.direction.xyz));
+                float c = dot(-l, light.direction.xyz);
                 cone = smoothstep(light.direction.w, light.ambient.w, c);
             }
         }

@@ -1,14 +1,12 @@
-// Inputs every scene-pass fragment shader shares (from mesh.vert), the surface base colour and
-// the lit colour. Needs frame.glsl, color.glsl and lighting.glsl.
+// What every scene-pass fragment shader shares: mesh.vert's varyings (varyings.glsl), the
+// surface base colour and the lit colour. Needs frame.glsl, color.glsl and lighting.glsl.
+// Fragment shaders read their draw's values from the flat varyings, not from the push
+// constants (draw.glsl), which lavapipe gathers per pixel.
 #ifndef INK_SURFACE_GLSL
 #define INK_SURFACE_GLSL
 
 #include "draw.glsl"
-
-layout(location = 0) in vec3 v_world_pos;
-layout(location = 1) in vec3 v_world_normal;
-layout(location = 3) in vec2 v_uv;
-layout(location = 4) flat in int v_light_count; // frame.params.z, see lighting.glsl
+#include "varyings.glsl"
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
 layout(location = 1) out uvec2 o_geometry; // view normal, view depth, id (frame.glsl)
@@ -17,14 +15,6 @@ layout(location = 1) out uvec2 o_geometry; // view normal, view depth, id (frame
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
 // early depth test.
 layout(constant_id = 10) const bool ALPHA_MASK = false;
-// Specialisation constants 11 and 12: the frame's passes read the normal / object id, so the
-// pipeline has the geometry target and this shader writes it (both are set together).
-// Otherwise nothing of it is computed.
-layout(constant_id = 11) const bool WRITE_NORMAL = false;
-layout(constant_id = 12) const bool WRITE_ID = false;
-// Specialisation constant 13: the object's material has a texture and its mesh UVs (the key's
-// KEY_TEXTURED). llvmpipe runs both sides of a branch, so untextured pipelines have no sampling.
-layout(constant_id = 13) const bool TEXTURED = false;
 // Specialisation constant 17: KHR_materials_unlit (the key's KEY_UNLIT): the base colour as is.
 layout(constant_id = 17) const bool UNLIT = false;
 // Specialisation constant 18: the material emits (the key's KEY_EMISSIVE). Styles that add a glow
@@ -33,24 +23,25 @@ layout(constant_id = 18) const bool EMISSIVE = false;
 
 // Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
 vec4 surface_base_color() {
-    vec4 c = draw.base_color;
+    vec4 c = v_base_color;
     if (TEXTURED) {
-        vec4 t = draw.uv_transform;
+        vec4 t = v_uv_transform;
         vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
     }
-    if (ALPHA_MASK && c.a < draw.alpha_cutoff) {
+    if (ALPHA_MASK && c.a < v_draw.z) {
         discard;
     }
     return c;
 }
 
-// Writes the geometry target when the frame has it (every style calls it).
-void write_gbuffer(vec3 n) {
+// Writes the geometry target when the frame has it (every style calls it): the surface's
+// interpolated normal facing the camera, its view depth and its id (v_ids.x: ObjectData index
+// + 1 and the object's tag, frame.glsl; 0 is the background).
+void write_gbuffer() {
     if (WRITE_NORMAL || WRITE_ID) {
-        vec4 view_pos = frame.view * vec4(v_world_pos, 1.0);
-        // draw.id: ObjectData index + 1 and the object's tag (frame.glsl); 0 is the background.
-        o_geometry = ink_geometry(normalize(mat3(frame.view) * n), -view_pos.z, draw.id);
+        vec3 n = normalize(v_view_normal);
+        o_geometry = ink_geometry(gl_FrontFacing ? n : -n, v_world_pos.w, v_ids.x);
     }
 }
 
@@ -62,8 +53,8 @@ vec3 surface_normal() {
 
 // The paper's lighting at this fragment, seen from the camera.
 LightSum surface_light(vec3 n) {
-    vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos);
-    return gather_light(v_world_pos, n, view_dir, v_light_count);
+    vec3 view_dir = normalize(v_camera_pos - v_world_pos.xyz);
+    return gather_light(v_world_pos.xyz, n, view_dir, int(v_ids.y));
 }
 
 // Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials

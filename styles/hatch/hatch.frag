@@ -53,9 +53,9 @@ float hatch_tone(float x, vec4 h) {
     mat3 model = mat3(draw.model);
     vec3 origin = draw.model[3].xyz;
     mat3 to_object = transpose(mat3(draw_object.object.normal_matrix)) * (scale * 0.25);
-    vec3 p = to_object * (v_world_pos - origin);
-    vec3 dx = to_object * dFdx(v_world_pos);
-    vec3 dy = to_object * dFdy(v_world_pos);
+    vec3 p = to_object * (v_world_pos.xyz - origin);
+    vec3 dx = to_object * dFdx(v_world_pos.xyz);
+    vec3 dy = to_object * dFdy(v_world_pos.xyz);
     vec3 a = abs(normalize(transpose(model) * v_world_normal));
     // Sharpened weights: a narrow blend zone around each plane's edge.
     vec3 w = a * a;
@@ -69,7 +69,7 @@ float hatch_tone(float x, vec4 h) {
 void main() {
     vec4 base = surface_base_color();
     vec3 n = surface_normal();
-    vec4 emissive = draw.emissive;
+    vec4 emissive = v_emissive;
     bool unlit = UNLIT;
     LightSum light = LightSum(vec3(0.0), vec3(0.0));
     float lightness = 1.0; // unlit materials are fully lit: paper white
@@ -91,5 +91,5 @@ void main() {
         color = cel_shade(base, emissive, light, tam, 1);
     }
     o_color = vec4(color, base.a);
-    write_gbuffer(n);
+    write_gbuffer();
 }

@@ -10,7 +10,7 @@
 void main() {
     vec4 base = surface_base_color();
     vec3 n = surface_normal();
-    vec3 linear = surface_lit_color(base.rgb, n, draw.emissive);
+    vec3 linear = surface_lit_color(base.rgb, n, v_emissive);
     o_color = vec4(srgb_encode(linear), base.a);
-    write_gbuffer(n);
+    write_gbuffer();
 }

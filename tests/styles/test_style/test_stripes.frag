@@ -12,7 +12,6 @@
 layout(constant_id = 0) const int STRIPES = 4;
 
 void main() {
-    vec3 n = surface_normal();
     // Undo the model matrix's translation and uniform scale: bands follow the object.
     vec3 centre = draw_object.object.model[3].xyz;
     float scale = length(draw_object.object.model[1].xyz);
@@ -21,5 +20,5 @@ void main() {
     vec3 stripe = draw_object.object.style[0].rgb;
     vec3 color = (band % 2 == 0) ? stripe : 0.5 * stripe;
     o_color = vec4(color, 1.0);
-    write_gbuffer(n);
+    write_gbuffer();
 }
