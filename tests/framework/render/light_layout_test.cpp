@@ -75,9 +75,8 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     render::SceneTargets flat;
     flat.flat_lights = render::MAX_FLAT_LIGHTS;
     EXPECT_EQ(constant(render::scene_pipeline_base(key, flat), render::SPEC_FLAT_LIGHTS), 2u);
-    const std::vector<render::GpuLight> three = {light_of(0, glm::vec3(0.0f)),
-                                                 light_of(1, glm::vec3(0.0f)),
-                                                 light_of(2, glm::vec3(0.0f))};
+    const std::vector<render::GpuLight> three = {
+        light_of(0, glm::vec3(0.0f)), light_of(1, glm::vec3(0.0f)), light_of(2, glm::vec3(0.0f))};
     render::PipelineKey three_key = key;
     three_key.lights = render::light_layout(three);
     EXPECT_EQ(constant(render::scene_pipeline_base(three_key, flat), render::SPEC_FLAT_LIGHTS),
