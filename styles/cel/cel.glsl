@@ -26,7 +26,7 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         // per pixel would go to scratch memory).
         // Up to three bands the thresholds come from the push constants (cel-bands writes its
         // first two at style[0].xy); four, or the combined style, read them from the block.
-        vec4 thresholds = first == 0 && BANDS <= 3 ? vec4(v_draw.xy, 1.0, 1.0)
+        vec4 thresholds = first == 0 && BANDS <= 3 ? vec4(draw_style(), 1.0, 1.0)
                                                   : draw_object.object.style[first + 1];
         int band = band_index(intensity, thresholds, BANDS);
         color = srgb_encode(base.rgb) * draw_object.object.style[first + 2 + band].rgb;
@@ -40,7 +40,7 @@ vec3 cel_shade(vec4 base, vec4 emissive, LightSum light, float pre, int first) {
         vec3 lit = unlit ? base.rgb : base.rgb * (light.diffuse + light.specular) + emissive.rgb;
         vec3 encoded = srgb_encode(lit) * pre;
         // From the push constants when the cel data leads the style data (cel-rgb, cel-hsl).
-        float dark_floor = first == 0 ? v_draw.y : draw_object.object.style[first].y;
+        float dark_floor = first == 0 ? draw_style().y : draw_object.object.style[first].y;
         if (CEL_MODE == CEL_RGB) {
             color = cel_rgb(encoded, srgb_encode(base.rgb), SHADES, dark_floor);
         } else {

@@ -35,17 +35,14 @@ GpuLight frame_light(int i) {
     GpuLight light = frame.lights[i];
     light.direction.xyz = normalize(light.direction.xyz);
     if (LIGHT_COUNT >= 0 && i < FLAT_LIGHTS) {
-        vec4 a = i == 0 ? v_light0_a : v_light1_a;
-        vec4 b = i == 0 ? v_light0_b : v_light1_b;
-        vec4 c = i == 0 ? v_light0_c : v_light1_c;
         if (int((LIGHT_TYPES >> (2 * i)) & 3u) == INK_LIGHT_DIRECTIONAL) {
-            light.direction.xyz = a.xyz;
+            light.direction.xyz = v_light0_a.xyz;
         } else {
-            light.position.xyz = a.xyz;
+            light.position.xyz = v_light0_a.xyz;
         }
-        light.diffuse = vec4(b.rgb, a.w);
-        light.specular.w = b.w;
-        light.ambient = c;
+        light.diffuse = vec4(v_light0_b.rgb, v_light0_a.w);
+        light.specular.w = v_light0_b.w;
+        light.ambient = v_light0_c;
     }
     return light;
 }
@@ -59,7 +56,7 @@ struct LightSum {
 LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
     LightSum sum = LightSum(vec3(0.0), vec3(0.0));
     count = LIGHT_COUNT >= 0 ? LIGHT_COUNT : count;
-    float shininess = v_draw.w;
+    float shininess = frame.params.y;
     for (int i = 0; i < count; ++i) {
         GpuLight light = frame_light(i);
         int type = LIGHT_COUNT >= 0 ? int((LIGHT_TYPES >> (2 * i)) & 3u) : int(light.position.w);

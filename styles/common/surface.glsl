@@ -15,6 +15,15 @@ layout(location = 1) out uvec2 o_geometry; // view normal, view depth, id (frame
 // alpha is below the cutoff are discarded. A pipeline variant, so opaque objects keep their
 // early depth test.
 layout(constant_id = 10) const bool ALPHA_MASK = false;
+// Specialisation constants 11 and 12: the frame's passes read the normal / object id, so the
+// pipeline has the geometry target and this shader writes it (both are set together).
+// Otherwise nothing of it is computed.
+layout(constant_id = 11) const bool WRITE_NORMAL = false;
+layout(constant_id = 12) const bool WRITE_ID = false;
+// Specialisation constant 13: the object's material has a texture and its mesh UVs (the key's
+// KEY_TEXTURED). llvmpipe runs both sides of a branch, so untextured pipelines have no sampling.
+layout(constant_id = 13) const bool TEXTURED = false;
+
 // Specialisation constant 17: KHR_materials_unlit (the key's KEY_UNLIT): the base colour as is.
 layout(constant_id = 17) const bool UNLIT = false;
 // Specialisation constant 18: the material emits (the key's KEY_EMISSIVE). Styles that add a glow
@@ -25,11 +34,11 @@ layout(constant_id = 18) const bool EMISSIVE = false;
 vec4 surface_base_color() {
     vec4 c = v_base_color;
     if (TEXTURED) {
-        vec4 t = v_uv_transform;
+        vec4 t = draw.uv_transform;
         vec2 uv = v_uv * t.zw + t.xy;
         c *= texture(u_base_color, uv);
     }
-    if (ALPHA_MASK && c.a < v_draw.z) {
+    if (ALPHA_MASK && c.a < draw.alpha_cutoff) {
         discard;
     }
     return c;
@@ -40,8 +49,8 @@ vec4 surface_base_color() {
 // + 1 and the object's tag, frame.glsl; 0 is the background).
 void write_gbuffer() {
     if (WRITE_NORMAL || WRITE_ID) {
-        vec3 n = normalize(v_view_normal);
-        o_geometry = ink_geometry(gl_FrontFacing ? n : -n, v_world_pos.w, v_ids.x);
+        vec3 n = normalize(mat3(frame.view) * normalize(v_world_normal));
+        o_geometry = ink_geometry(gl_FrontFacing ? n : -n, v_world_pos.w, v_draw.x);
     }
 }
 
@@ -53,8 +62,8 @@ vec3 surface_normal() {
 
 // The paper's lighting at this fragment, seen from the camera.
 LightSum surface_light(vec3 n) {
-    vec3 view_dir = normalize(v_camera_pos - v_world_pos.xyz);
-    return gather_light(v_world_pos.xyz, n, view_dir, int(v_ids.y));
+    vec3 view_dir = normalize(frame.camera_pos.xyz - v_world_pos.xyz);
+    return gather_light(v_world_pos.xyz, n, view_dir, int(v_draw.y));
 }
 
 // Lit colour in linear RGB: base * (diffuse + specular) + emissive. Unlit materials

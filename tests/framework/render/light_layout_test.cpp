@@ -74,7 +74,8 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     // Flat lights: as many as the targets allow, at most the key's count, none for the loop.
     render::SceneTargets flat;
     flat.flat_lights = render::MAX_FLAT_LIGHTS;
-    EXPECT_EQ(constant(render::scene_pipeline_base(key, flat), render::SPEC_FLAT_LIGHTS), 2u);
+    EXPECT_EQ(constant(render::scene_pipeline_base(key, flat), render::SPEC_FLAT_LIGHTS),
+              std::min(2u, render::MAX_FLAT_LIGHTS));
     const std::vector<render::GpuLight> three = {
         light_of(0, glm::vec3(0.0f)), light_of(1, glm::vec3(0.0f)), light_of(2, glm::vec3(0.0f))};
     render::PipelineKey three_key = key;
@@ -195,8 +196,8 @@ TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
     expect_specialised_matches_loop({m_light, spot(), sun(glm::vec3(0.0f))});
 }
 
-// Two flat lights and one from the uniforms, the spot light flat: its cone and direction stay in
-// the frame uniforms (varyings.glsl).
+// A flat spot light (its cone and direction stay in the frame uniforms, varyings.glsl), then
+// lights from the uniforms.
 TEST_F(LightLayoutGpu, FlatSpotAndPointWithAUniformSunDrawWhatTheLoopDraws) {
     render::GpuLight point = light_of(1, glm::vec3(0.2f));
     point.specular.w = 6.0f;

@@ -39,7 +39,7 @@ struct SceneTargets {
 };
 
 /// The lights varyings.glsl has room for (INK_MAX_FLAT_LIGHTS).
-inline constexpr std::uint32_t MAX_FLAT_LIGHTS = 2;
+inline constexpr std::uint32_t MAX_FLAT_LIGHTS = 1;
 
 /// Where a style's parser puts the values it reads: one instance per parameter component type.
 class StyleParams {
