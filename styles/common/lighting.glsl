@@ -11,41 +11,12 @@
 // uniforms: Mesa 22.3's lavapipe "inlines" uniform values that control loops and recompiles the
 // fragment shader with them at every command buffer, leaking the old code (about 650 KB a frame) and costing milliseconds.
 // The vertex shader reads the count and passes it as a flat varying (docs/perf.md, "Soak").
-// Specialisation constant 19, FLAT_LIGHTS: the first FLAT_LIGHTS lights come from flat varyings
-// (varyings.glsl), set only with a known count (the loop unrolls, so each index is a constant).
 #ifndef INK_LIGHTING_GLSL
 #define INK_LIGHTING_GLSL
-
-#ifndef INK_VARYING
-#define INK_VARYING in // a fragment shader; mesh.vert defines it as out
-#endif
-#include "varyings.glsl"
 
 layout(constant_id = 14) const int LIGHT_COUNT = -1;
 layout(constant_id = 15) const uint LIGHT_TYPES = 0u;
 layout(constant_id = 16) const bool LIGHT_SPECULAR = true;
-layout(constant_id = 19) const int FLAT_LIGHTS = 0;
-
-// Light i as in GpuLight, but from the flat varyings when the vertex shader passed it (there a
-// directional or spot light's direction is already normalised).
-// Light i as in GpuLight, but with the fields varyings.glsl carries from the flat varyings when
-// the vertex shader passed it (the loop is unrolled, so i and the type are constants and the
-// unused uniform loads are dropped). The direction is normalised.
-GpuLight frame_light(int i) {
-    GpuLight light = frame.lights[i];
-    light.direction.xyz = normalize(light.direction.xyz);
-    if (LIGHT_COUNT >= 0 && i < FLAT_LIGHTS) {
-        if (int((LIGHT_TYPES >> (2 * i)) & 3u) == INK_LIGHT_DIRECTIONAL) {
-            light.direction.xyz = v_light0_a.xyz;
-        } else {
-            light.position.xyz = v_light0_a.xyz;
-        }
-        light.diffuse = vec4(v_light0_b.rgb, v_light0_a.w);
-        light.specular.w = v_light0_b.w;
-        light.ambient = v_light0_c;
-    }
-    return light;
-}
 
 // Light arriving at a surface point, split so styles can use the diffuse part alone.
 struct LightSum {
@@ -58,13 +29,13 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
     count = LIGHT_COUNT >= 0 ? LIGHT_COUNT : count;
     float shininess = frame.params.y;
     for (int i = 0; i < count; ++i) {
-        GpuLight light = frame_light(i);
+        GpuLight light = frame.lights[i];
         int type = LIGHT_COUNT >= 0 ? int((LIGHT_TYPES >> (2 * i)) & 3u) : int(light.position.w);
         vec3 l;
         float dfo = 1.0;
         float cone = 1.0;
         if (type == INK_LIGHT_DIRECTIONAL) {
-            l = -light.direction.xyz;
+            l = -normalize(light.direction.xyz);
         } else {
             vec3 to_light = light.position.xyz - world_pos;
             float r2 = max(dot(to_light, to_light), 1e-8);
@@ -75,7 +46,7 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
                 dfo = 0.0;
             }
             if (type == INK_LIGHT_SPOT) {
-                float c = dot(-l, light.direction.xyz);
+                float c = dot(-l, normalize(light.direction.xyz));
                 cone = smoothstep(light.direction.w, light.ambient.w, c);
             }
         }

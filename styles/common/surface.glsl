@@ -6,6 +6,7 @@
 #define INK_SURFACE_GLSL
 
 #include "draw.glsl"
+#define INK_VARYING in
 #include "varyings.glsl"
 
 layout(location = 0) out vec4 o_color;   // display-referred (sRGB-encoded) colour
@@ -23,7 +24,6 @@ layout(constant_id = 12) const bool WRITE_ID = false;
 // Specialisation constant 13: the object's material has a texture and its mesh UVs (the key's
 // KEY_TEXTURED). llvmpipe runs both sides of a branch, so untextured pipelines have no sampling.
 layout(constant_id = 13) const bool TEXTURED = false;
-
 // Specialisation constant 17: KHR_materials_unlit (the key's KEY_UNLIT): the base colour as is.
 layout(constant_id = 17) const bool UNLIT = false;
 // Specialisation constant 18: the material emits (the key's KEY_EMISSIVE). Styles that add a glow
@@ -45,7 +45,7 @@ vec4 surface_base_color() {
 }
 
 // Writes the geometry target when the frame has it (every style calls it): the surface's
-// interpolated normal facing the camera, its view depth and its id (v_ids.x: ObjectData index
+// interpolated normal facing the camera, its view depth and its id (v_draw.x: ObjectData index
 // + 1 and the object's tag, frame.glsl; 0 is the background).
 void write_gbuffer() {
     if (WRITE_NORMAL || WRITE_ID) {

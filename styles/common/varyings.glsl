@@ -1,13 +1,13 @@
 // The interface between mesh.vert and every scene-pass fragment shader, declared once: the
 // includer defines INK_VARYING as `out` (mesh.vert) or `in` (surface.glsl) first.
 //
-// What a fragment reads most of its draw and of the frame's first light comes as flat
-// varyings: lavapipe fetches a uniform or push constant in a fragment shader with a gather per
-// lane and component (about 3 M instructions a component per 1280 x 720 frame), a flat varying
-// with one load per block of pixels. The interface is kept to what plain and the cel styles
-// read: every vertex output costs each vertex and triangle, read or not, and in time more than
-// its instruction count says (docs/perf.md); rarer values (uv transform, alpha cutoff, camera,
-// shininess, the view matrix, later lights) stay in the push constants and uniforms.
+// What a fragment reads most of its draw comes as flat varyings: lavapipe fetches a uniform or
+// push constant in a fragment shader with a gather per lane and component (about 3 M
+// instructions a component per 1280 x 720 frame), a flat varying with one load per block of
+// pixels. The interface is kept small: every vertex output costs each vertex and triangle in
+// memory traffic, which an instruction count does not show (docs/perf.md: passing the first
+// light this way too ran fewer instructions and more slowly). Rarer values (uv transform,
+// alpha cutoff) and the frame's (camera, lights, view) stay in the push constants and uniforms.
 #ifndef INK_VARYINGS_GLSL
 #define INK_VARYINGS_GLSL
 
@@ -19,14 +19,6 @@ layout(location = 3) INK_VARYING vec2 v_uv;
 layout(location = 4) flat INK_VARYING uvec4 v_draw;
 layout(location = 5) flat INK_VARYING vec4 v_base_color; // draw.base_color
 layout(location = 6) flat INK_VARYING vec4 v_emissive;   // draw.emissive
-
-// Light 0 (lighting.glsl, when FLAT_LIGHTS is 1): a xyz the direction (directional, normalised)
-// or the position (point, spot), w the fall-off k; b rgb diffuse, w range; c ambient as in
-// GpuLight. A spot light's direction and cone and a specular colour stay in the uniforms.
-#define INK_MAX_FLAT_LIGHTS 1
-layout(location = 7) flat INK_VARYING vec4 v_light0_a;
-layout(location = 8) flat INK_VARYING vec4 v_light0_b;
-layout(location = 9) flat INK_VARYING vec4 v_light0_c;
 
 // The draw's style[0].xy (DrawConstants::style).
 vec2 draw_style() {

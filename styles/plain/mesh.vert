@@ -3,12 +3,12 @@
 // Vertex shader of every scene-pass style. Inputs: ink::scene::Vertex (position, normal, uv; the
 // pipelines leave the outline normal, which only the hull reads, out of their vertex input:
 // gpu::VertexLayout::MeshSurface); the draw's push constants (draw.glsl); the frame uniforms.
-// Outputs: varyings.glsl, with the draw's values and the first light a fragment reads as flat
-// varyings. Specialisation constants: lighting.glsl's light layout and FLAT_LIGHTS.
+// Outputs: varyings.glsl, with the draw's values a fragment reads as flat varyings. No
+// specialisation constants.
 #define INK_VARYING out
 #include "frame.glsl"
 #include "draw.glsl"
-#include "lighting.glsl"
+#include "varyings.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -28,13 +28,5 @@ void main() {
     v_draw = uvec4(draw.id, uint(frame.params.z), floatBitsToUint(draw.style));
     v_base_color = draw.base_color;
     v_emissive = draw.emissive;
-    if (FLAT_LIGHTS > 0) {
-        GpuLight light = frame.lights[0];
-        bool directional = int(LIGHT_TYPES & 3u) == INK_LIGHT_DIRECTIONAL;
-        v_light0_a = vec4(directional ? normalize(light.direction.xyz) : light.position.xyz,
-                          light.diffuse.w);
-        v_light0_b = vec4(light.diffuse.rgb, light.specular.w);
-        v_light0_c = light.ambient;
-    }
     gl_Position = frame.view_proj * world;
 }

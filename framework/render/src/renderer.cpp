@@ -42,9 +42,6 @@ gpu::SamplerDesc to_sampler(const scene::SamplerData& s) {
 } // namespace
 
 Renderer::Renderer(gpu::Device& device, StyleLibrary& styles) : m_device(device), m_styles(styles) {
-    SceneTargets targets = m_styles.targets();
-    targets.flat_lights = m_device.info().cpu ? MAX_FLAT_LIGHTS : 0;
-    m_styles.set_targets(targets);
     auto material = add_material(scene::MaterialData{});
     INK_CHECK(material.ok(), "cannot create the default material");
     m_default_material = *material;

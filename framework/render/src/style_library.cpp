@@ -100,10 +100,6 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
         d.spec_constants.push_back({SPEC_LIGHT_COUNT, (key.lights & 0xfu) - 1u});
         d.spec_constants.push_back({SPEC_LIGHT_TYPES, (key.lights >> 4) & 0xffffu});
         d.spec_constants.push_back({SPEC_LIGHT_SPECULAR, (key.lights >> 20) & 1u});
-        const std::uint32_t flat = std::min((key.lights & 0xfu) - 1u, targets.flat_lights);
-        if (flat > 0) {
-            d.spec_constants.push_back({SPEC_FLAT_LIGHTS, flat});
-        }
     }
     return d;
 }

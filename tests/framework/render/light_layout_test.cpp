@@ -69,26 +69,6 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     EXPECT_EQ(constant(d, render::SPEC_TEXTURED), 1u);
     EXPECT_EQ(constant(d, render::SPEC_UNLIT), 1u);
 
-    EXPECT_FALSE(constant(d, render::SPEC_FLAT_LIGHTS)) << "no flat lights unless the targets say";
-
-    // Flat lights: as many as the targets allow, at most the key's count, none for the loop.
-    render::SceneTargets flat;
-    flat.flat_lights = render::MAX_FLAT_LIGHTS;
-    EXPECT_EQ(constant(render::scene_pipeline_base(key, flat), render::SPEC_FLAT_LIGHTS),
-              std::min(2u, render::MAX_FLAT_LIGHTS));
-    const std::vector<render::GpuLight> three = {
-        light_of(0, glm::vec3(0.0f)), light_of(1, glm::vec3(0.0f)), light_of(2, glm::vec3(0.0f))};
-    render::PipelineKey three_key = key;
-    three_key.lights = render::light_layout(three);
-    EXPECT_EQ(constant(render::scene_pipeline_base(three_key, flat), render::SPEC_FLAT_LIGHTS),
-              render::MAX_FLAT_LIGHTS);
-    const std::vector<render::GpuLight> one = {light_of(0, glm::vec3(0.0f))};
-    three_key.lights = render::light_layout(one);
-    EXPECT_EQ(constant(render::scene_pipeline_base(three_key, flat), render::SPEC_FLAT_LIGHTS), 1u);
-    EXPECT_FALSE(constant(render::scene_pipeline_base(render::PipelineKey{}, flat),
-                          render::SPEC_FLAT_LIGHTS))
-        << "LIGHTS_ANY: every light from the frame uniforms";
-
     render::PipelineKey other = key;
     other.lights = render::LIGHTS_ANY;
     EXPECT_FALSE(other == key) << "keys differ by their light layout";
@@ -139,10 +119,6 @@ class LightLayoutGpu : public test::RenderTest {
     // the LIGHTS_ANY loop (a frozen library falls back to it once a black point light changes
     // the layout), and expects the same image; the loop really ran (a fallback was counted).
     void expect_specialised_matches_loop(std::vector<render::GpuLight> lights) {
-        // On lavapipe the specialised pipeline takes its first lights from flat varyings
-        // (varyings.glsl), the loop from the frame uniforms: this compares the two paths.
-        ASSERT_EQ(m_styles.targets().flat_lights, render::MAX_FLAT_LIGHTS)
-            << "the Renderer sets flat lights on a CPU device";
         gpu::OffscreenPresenter presenter(device(), {160, 90});
         m_frame.lights = std::move(lights);
         render::PipelineKey key = m_frame.draws.items[0].key;
@@ -196,9 +172,8 @@ TEST_F(LightLayoutGpu, SpecialisedPipelineDrawsWhatTheGenericLoopDraws) {
     expect_specialised_matches_loop({m_light, spot(), sun(glm::vec3(0.0f))});
 }
 
-// A flat spot light (its cone and direction stay in the frame uniforms, varyings.glsl), then
-// lights from the uniforms.
-TEST_F(LightLayoutGpu, FlatSpotAndPointWithAUniformSunDrawWhatTheLoopDraws) {
+// A spot light first, then a point light with a range and specular, then a sun.
+TEST_F(LightLayoutGpu, SpotThenPointWithRangeThenSunDrawWhatTheLoopDraws) {
     render::GpuLight point = light_of(1, glm::vec3(0.2f));
     point.specular.w = 6.0f;
     expect_specialised_matches_loop({spot(), point, sun(glm::vec3(0.0f))});

@@ -22,24 +22,14 @@ namespace ink::render {
 
 class Renderer;
 
-/// What the scene pass's pipelines are built for: its attachment formats, and how many lights
-/// its shaders take as flat varyings.
+/// Attachment formats of the scene pass.
 struct SceneTargets {
     gpu::Format color = gpu::Format::RGBA8Unorm; ///< display-referred colour
     /// View normal, view depth and id in one texel (render::GeometryTexel): one attachment
     /// to write and one fetch per tap for a pass that reads them.
     gpu::Format geometry = gpu::Format::RG32Uint;
     gpu::Format depth = gpu::Format::D32Float;
-    /// Lights (of a known light layout, at most MAX_FLAT_LIGHTS) whose fields the vertex shader
-    /// passes to the fragment shaders as flat varyings, instead of each fragment reading them
-    /// from the frame uniforms (varyings.glsl). The Renderer sets MAX_FLAT_LIGHTS on a CPU
-    /// device, where a uniform costs a fragment shader a gather per lane and component, and 0
-    /// on a GPU, where it is the cheaper of the two.
-    std::uint32_t flat_lights = 0;
 };
-
-/// The lights varyings.glsl has room for (INK_MAX_FLAT_LIGHTS).
-inline constexpr std::uint32_t MAX_FLAT_LIGHTS = 1;
 
 /// Where a style's parser puts the values it reads: one instance per parameter component type.
 class StyleParams {
@@ -155,9 +145,6 @@ inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
 inline constexpr std::uint32_t SPEC_UNLIT = 17;
 /// Specialisation constant id of surface.glsl's EMISSIVE (the material emits: KEY_EMISSIVE).
 inline constexpr std::uint32_t SPEC_EMISSIVE = 18;
-/// Specialisation constant id of lighting.glsl's FLAT_LIGHTS (SceneTargets::flat_lights, at
-/// most the key's light count).
-inline constexpr std::uint32_t SPEC_FLAT_LIGHTS = 19;
 
 /// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
 /// depth, the targets the key's target bits name, the alpha-mask, texture, target-write and
