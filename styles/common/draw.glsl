@@ -4,9 +4,10 @@
 #define INK_DRAW_GLSL
 
 // Scene-pass draws: push constants mirroring render::DrawConstants, the ObjectData fields every
-// vertex or fragment reads. mesh.vert passes them on as flat varyings (varyings.glsl), which is
-// where fragment shaders read them. Shaders read the rest of their object (style data, ids,
-// normal matrix) from draw_object.object (frame.glsl), never from objects[]: see there.
+// vertex or fragment reads. mesh.vert passes base colour, emissive, id and style on as flat
+// varyings (varyings.glsl), where fragment shaders read them; the rest (model, uv transform,
+// alpha cutoff) they read here. Shaders read the rest of their object (style data, ids, normal
+// matrix) from draw_object.object (frame.glsl), never from objects[]: see there.
 layout(push_constant) uniform DrawConstants {
     mat4 model;
     vec4 base_color;

@@ -45,8 +45,9 @@ struct ObjectData {
 #define INK_OUTLINE_EDGES 2u
 #define INK_OUTLINE_WORLD 4u
 
-// An object's id (the geometry target's x): ObjectData index + 1 (0 background) in the low INK_ID_OBJECT_BITS, the object's
-// tag (the top bits of ids.w, set by a pass: render::ID_TAG_BITS) above them.
+// An object's id (the geometry target's x): ObjectData index + 1 (0 background) in the low
+// INK_ID_OBJECT_BITS, the object's tag (the top bits of ids.w, set by a pass:
+// render::ID_TAG_BITS) above them.
 #define INK_ID_OBJECT_BITS 22u
 #define INK_ID_OBJECT_MASK 0x3FFFFFu
 

@@ -12,7 +12,7 @@ using render::Target;
 using render::target_bit;
 
 // Every layout plan_frame() can choose (normal and id share the geometry target).
-constexpr std::uint8_t LAYOUTS[] = {0, render::TARGET_NORMAL | render::TARGET_ID};
+constexpr std::uint8_t LAYOUTS[] = {0, render::TARGET_GEOMETRY};
 
 } // namespace
 
@@ -108,7 +108,7 @@ Result<void> HullPass::record(render::PassContext& ctx) {
     pass.name = "hull";
     pass.colors[0] = {ctx.targets.color, gpu::LoadOp::Load};
     pass.color_count = 1;
-    if ((targets & (render::TARGET_NORMAL | render::TARGET_ID)) != 0) {
+    if (render::has_geometry(targets)) {
         pass.colors[1] = {ctx.targets.geometry, gpu::LoadOp::Load};
         pass.color_count = 2;
     }

@@ -10,7 +10,7 @@ Result<void> ScenePass::record(PassContext& ctx) {
     pass.name = "scene";
     pass.colors[0] = {ctx.targets.color, gpu::LoadOp::Clear, {clear.r, clear.g, clear.b, clear.a}};
     pass.color_count = 1;
-    if ((targets & (TARGET_NORMAL | TARGET_ID)) != 0) {
+    if (has_geometry(targets)) {
         pass.colors[1] = {ctx.targets.geometry, gpu::LoadOp::Clear}; // zero: the background
         pass.color_count = 2;
     }

@@ -216,7 +216,7 @@ Result<void> Renderer::ensure_targets(gpu::Extent extent, std::uint8_t scene_tar
     } wanted[] = {
         {&m_targets.color, f.color, color_usage, "scene colour", color},
         {&m_targets.geometry, f.geometry, color_usage, "scene geometry",
-         (scene_targets & (TARGET_NORMAL | TARGET_ID)) != 0},
+         has_geometry(scene_targets)},
         {&m_targets.depth, f.depth, gpu::IMAGE_DEPTH_ATTACHMENT | gpu::IMAGE_SAMPLED, "scene depth",
          true},
     };
@@ -332,12 +332,6 @@ std::vector<std::string> Renderer::pass_names() const {
 
 namespace {
 
-// Normal and id share the geometry target: a layout has both or neither.
-std::uint8_t layout_of(std::uint8_t bits) {
-    return (bits & (TARGET_NORMAL | TARGET_ID)) != 0 ? std::uint8_t{TARGET_NORMAL | TARGET_ID}
-                                                     : std::uint8_t{0};
-}
-
 std::uint8_t scene_bits_read(TargetSet reads) {
     std::uint8_t bits = 0;
     if ((reads & target_bit(Target::Normal)) != 0) {
@@ -346,7 +340,7 @@ std::uint8_t scene_bits_read(TargetSet reads) {
     if ((reads & target_bit(Target::Id)) != 0) {
         bits |= TARGET_ID;
     }
-    return layout_of(bits);
+    return geometry_layout(bits);
 }
 
 } // namespace
@@ -393,8 +387,8 @@ Result<void> Renderer::plan_frame(FrameScene& frame, const ecs::World* world) {
             read_later |= m_passes[i]->reads();
         }
     }
-    plan.scene_targets = layout_of(static_cast<std::uint8_t>(
-        scene_bits_read(read_later) | (frame.extra_targets & (TARGET_NORMAL | TARGET_ID))));
+    plan.scene_targets = geometry_layout(
+        static_cast<std::uint8_t>(scene_bits_read(read_later) | frame.extra_targets));
     plan.depth_read = (read_later & target_bit(Target::Depth)) != 0;
     // When only the composite reads the scene colour and the output has its format, the scene
     // pass draws straight into the output and the composite (a full-screen copy) is skipped.

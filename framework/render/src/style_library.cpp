@@ -72,8 +72,9 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     // says so (normal and id come together: the renderer plans them so).
     const bool normal = (key.targets & TARGET_NORMAL) != 0;
     const bool id = (key.targets & TARGET_ID) != 0;
-    d.color_count = normal || id ? 2 : 1;
-    d.color_formats = {targets.color, normal || id ? targets.geometry : gpu::Format::Undefined,
+    d.color_count = has_geometry(key.targets) ? 2 : 1;
+    d.color_formats = {targets.color,
+                       has_geometry(key.targets) ? targets.geometry : gpu::Format::Undefined,
                        gpu::Format::Undefined, gpu::Format::Undefined};
     d.blend = {blend ? gpu::BlendMode::Alpha : gpu::BlendMode::Opaque, gpu::BlendMode::Opaque,
                gpu::BlendMode::Opaque, gpu::BlendMode::Opaque};

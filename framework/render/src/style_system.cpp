@@ -5,7 +5,6 @@
 #include <ink/render/style_system.hpp>
 
 #include <glm/gtc/matrix_inverse.hpp>
-#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <array>
@@ -260,10 +259,9 @@ std::vector<PipelineKey> StyleSystem::prewarm_keys(const ecs::World& world) cons
         frame != nullptr && frame->extra_targets != 0) {
         const std::size_t n = layouts.size();
         for (std::size_t i = 0; i < n; ++i) {
-            auto with = static_cast<std::uint8_t>(layouts[i] | frame->extra_targets);
-            if ((with & (TARGET_NORMAL | TARGET_ID)) != 0) {
-                with |= TARGET_NORMAL | TARGET_ID; // as Renderer::plan_frame lays them out
-            }
+            // As Renderer::plan_frame lays them out.
+            const std::uint8_t with =
+                geometry_layout(static_cast<std::uint8_t>(layouts[i] | frame->extra_targets));
             if (std::find(layouts.begin(), layouts.end(), with) == layouts.end()) {
                 layouts.push_back(with);
             }

@@ -38,6 +38,16 @@ enum TargetBits : std::uint8_t {
     TARGET_NORMAL = 1u << 0, ///< view-space normal + view depth
     TARGET_ID = 1u << 1,     ///< ObjectData index + 1 and tag, 0 = background
 };
+/// Both TargetBits: the geometry target holds them.
+inline constexpr std::uint8_t TARGET_GEOMETRY = TARGET_NORMAL | TARGET_ID;
+/// Whether target bits include the geometry target (either of its two parts).
+constexpr bool has_geometry(std::uint8_t targets) {
+    return (targets & TARGET_GEOMETRY) != 0;
+}
+/// The layout a frame draws target bits with: the geometry target's two parts, or neither.
+constexpr std::uint8_t geometry_layout(std::uint8_t targets) {
+    return has_geometry(targets) ? TARGET_GEOMETRY : std::uint8_t{0};
+}
 
 /// PipelineKey::lights for pipelines that draw any set of lights (a loop over the frame's light
 /// count): the fallback when a frame's light layout was not prewarmed.
