@@ -120,9 +120,12 @@ void CelStyle::write_object(const ecs::World& world, ecs::Entity e, render::Styl
 
 gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,
                                        const render::SceneTargets& targets) const {
-    gpu::PipelineDesc d = render::scene_pipeline_base(key, targets);
+    // The cel models read their style data from v_draw (draw_style()), the rest as the key
+    // says (styles/CMakeLists.txt builds cel.frag for every set with VARYING_DRAW).
+    const std::uint8_t varyings = render::surface_varyings(key, render::VARYING_DRAW);
+    gpu::PipelineDesc d = render::scene_pipeline_base(key, targets, varyings);
     d.name = std::string(name());
-    d.fragment_shader = "cel.frag.spv";
+    d.fragment_shader = render::surface_shader("cel.frag", varyings);
     d.spec_constants.push_back({CEL_CONSTANT_MODE, static_cast<std::uint32_t>(m_mode)});
     if (m_mode == CelMode::Bands) {
         d.spec_constants.push_back(

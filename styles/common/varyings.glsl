@@ -8,21 +8,54 @@
 // memory traffic, which an instruction count does not show (docs/perf.md: passing the first
 // light this way too ran fewer instructions and more slowly). Rarer values (uv transform,
 // alpha cutoff) and the frame's (camera, lights, view) stay in the push constants and uniforms.
+//
+// INK_VARYINGS (render::SurfaceVaryings, default all) says which of the optional varyings the
+// pair declares: lavapipe does not link the stages, so a varying nobody reads still costs its
+// traffic. The build compiles mesh.vert and the styles that opt in once per set (name.vN.spv,
+// cmake/shaders.cmake), and render::surface_varyings() picks the set a pipeline needs. A
+// varying left out reads as the constant below, which is what it would hold there.
 #ifndef INK_VARYINGS_GLSL
 #define INK_VARYINGS_GLSL
 
+#define INK_VARYING_WORLD 1    // v_world_pos: lights other than directional, specular, geometry
+#define INK_VARYING_UV 2       // v_uv: textured materials, hatching
+#define INK_VARYING_DRAW 4     // v_draw: geometry target, a light loop of any count, style data
+#define INK_VARYING_EMISSIVE 8 // v_emissive: materials that emit
+#ifndef INK_VARYINGS
+#define INK_VARYINGS 15
+#endif
+#define INK_HAS_VARYING(bit) ((INK_VARYINGS & (bit)) != 0)
+
+#if INK_HAS_VARYING(INK_VARYING_WORLD)
 layout(location = 0) INK_VARYING vec4 v_world_pos; // xyz world position, w view depth
+#elif !defined(INK_VERTEX_STAGE)
+const vec4 v_world_pos = vec4(0.0);
+#endif
 layout(location = 1) INK_VARYING vec3 v_world_normal;
+#if INK_HAS_VARYING(INK_VARYING_UV)
 layout(location = 3) INK_VARYING vec2 v_uv;
+#elif !defined(INK_VERTEX_STAGE)
+const vec2 v_uv = vec2(0.0);
+#endif
 // x draw.id (the id-target value), y the frame's light count, zw draw.style's float bits: an
 // integer varying is copied bit for bit. Read with draw_style().
+#if INK_HAS_VARYING(INK_VARYING_DRAW)
 layout(location = 4) flat INK_VARYING uvec4 v_draw;
+#elif !defined(INK_VERTEX_STAGE)
+const uvec4 v_draw = uvec4(0u);
+#endif
 layout(location = 5) flat INK_VARYING vec4 v_base_color; // draw.base_color
-layout(location = 6) flat INK_VARYING vec4 v_emissive;   // draw.emissive
+#if INK_HAS_VARYING(INK_VARYING_EMISSIVE)
+layout(location = 6) flat INK_VARYING vec4 v_emissive; // draw.emissive
+#elif !defined(INK_VERTEX_STAGE)
+const vec4 v_emissive = vec4(0.0); // KEY_EMISSIVE unset: the material's emissive is zero
+#endif
 
+#ifndef INK_VERTEX_STAGE
 // The draw's style[0].xy (DrawConstants::style).
 vec2 draw_style() {
     return uintBitsToFloat(v_draw.zw);
 }
+#endif
 
 #endif

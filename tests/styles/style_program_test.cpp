@@ -5,11 +5,14 @@
 
 #include <ink/core/paths.hpp>
 #include <ink/ecs/world.hpp>
+#include <ink/render/style_system.hpp>
 #include <ink/styles/builtin.hpp>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <span>
+#include <string>
 
 namespace {
 
@@ -72,13 +75,14 @@ TEST_F(StylePrograms, BuiltinStylesAreRegisteredInOrderPlainFirst) {
 }
 
 TEST_F(StylePrograms, CelVariantsAreSpecialisationConstants) {
+    // A key of LIGHTS_ANY, untextured, not emitting: world position and v_draw (5).
     const auto rgb = specialize("cel-rgb", 6);
-    EXPECT_EQ(rgb.fragment_shader, "cel.frag.spv");
-    EXPECT_EQ(rgb.vertex_shader, "mesh.vert.spv");
+    EXPECT_EQ(rgb.fragment_shader, "cel.frag.v5.spv");
+    EXPECT_EQ(rgb.vertex_shader, "mesh.vert.v5.spv");
     EXPECT_EQ(constant(rgb, styles::CEL_CONSTANT_MODE), 0u);
     EXPECT_EQ(constant(rgb, styles::CEL_CONSTANT_SHADES), 6u);
     const auto hsl = specialize("cel-hsl", 4);
-    EXPECT_EQ(hsl.fragment_shader, "cel.frag.spv");
+    EXPECT_EQ(hsl.fragment_shader, "cel.frag.v5.spv");
     EXPECT_EQ(constant(hsl, styles::CEL_CONSTANT_MODE), 1u);
     EXPECT_EQ(constant(hsl, styles::CEL_CONSTANT_SHADES), 4u);
     const auto bands = specialize("cel-bands", 4);
@@ -92,10 +96,101 @@ TEST_F(StylePrograms, CelVariantsAreSpecialisationConstants) {
 }
 
 // The scene pipelines leave the outline normal out of their vertex input (only the hull reads
-// it): lavapipe fetches every attribute a pipeline declares.
+// it), and the uv too unless the material is textured: lavapipe fetches every attribute a
+// pipeline declares.
 TEST_F(StylePrograms, ScenePipelinesFetchNoOutlineNormal) {
-    EXPECT_EQ(specialize("plain", 0).vertex_layout, gpu::VertexLayout::MeshSurface);
-    EXPECT_EQ(specialize("cel-bands", 3).vertex_layout, gpu::VertexLayout::MeshSurface);
+    EXPECT_EQ(specialize("plain", 0).vertex_layout, gpu::VertexLayout::MeshPositionNormal);
+    EXPECT_EQ(specialize("cel-bands", 3).vertex_layout, gpu::VertexLayout::MeshPositionNormal);
+    render::PipelineKey textured;
+    textured.style = id("cel-bands");
+    textured.flags = render::KEY_TEXTURED;
+    EXPECT_EQ(program("cel-bands").specialize(textured, m_library.targets()).vertex_layout,
+              gpu::VertexLayout::MeshSurface);
+}
+
+// The varyings a pipeline declares follow from its key (render::surface_varyings).
+TEST_F(StylePrograms, SurfaceVaryingsAreWhatTheKeyReads) {
+    using render::surface_varyings;
+    const render::GpuLight sun{}; // position.w 0: directional, no specular colour
+    render::GpuLight shiny = sun;
+    shiny.specular = {0.5f, 0.5f, 0.5f, 0.0f};
+    render::GpuLight point = sun;
+    point.position.w = 1.0f;
+    const render::GpuLight suns[] = {sun, sun};
+    const render::GpuLight sun_point[] = {sun, point};
+    render::PipelineKey key;
+    EXPECT_EQ(surface_varyings(key, 0), render::VARYING_WORLD | render::VARYING_DRAW)
+        << "a loop over any lights reads their count and positions";
+    key.lights = render::light_layout(suns);
+    EXPECT_EQ(surface_varyings(key, 0), 0u) << "suns without specular read no position";
+    EXPECT_EQ(surface_varyings(key, render::VARYING_DRAW), render::VARYING_DRAW)
+        << "what the style reads is kept";
+    key.lights = render::light_layout(std::span(&shiny, 1));
+    EXPECT_EQ(surface_varyings(key, 0), render::VARYING_WORLD) << "specular: the view direction";
+    key.lights = render::light_layout(sun_point);
+    EXPECT_EQ(surface_varyings(key, 0), render::VARYING_WORLD) << "a point light's distance";
+    key.lights = render::light_layout(suns);
+    key.targets = render::TARGET_GEOMETRY;
+    EXPECT_EQ(surface_varyings(key, 0), render::VARYING_WORLD | render::VARYING_DRAW)
+        << "the geometry target stores view depth and id";
+    key.targets = 0;
+    key.flags = render::KEY_TEXTURED | render::KEY_EMISSIVE;
+    EXPECT_EQ(surface_varyings(key, 0), render::VARYING_UV | render::VARYING_EMISSIVE);
+    EXPECT_EQ(render::surface_shader("plain.frag", render::VARYINGS_ALL), "plain.frag.spv");
+    EXPECT_EQ(render::surface_shader("plain.frag", 5), "plain.frag.v5.spv");
+}
+
+// Both stages of a pipeline are built with the same varyings, and the build made every file a
+// built-in style can pick (cmake's VARIED list against surface_varyings()).
+TEST_F(StylePrograms, EveryVaryingSetABuiltinPicksWasBuilt) {
+    const render::GpuLight sun{};
+    render::GpuLight shiny = sun;
+    shiny.specular = {0.5f, 0.5f, 0.5f, 0.0f};
+    const std::uint32_t layouts[] = {render::LIGHTS_ANY, render::light_layout(std::span(&sun, 1)),
+                                     render::light_layout(std::span(&shiny, 1))};
+    const std::uint8_t flag_sets[] = {0, render::KEY_TEXTURED, render::KEY_EMISSIVE,
+                                      render::KEY_TEXTURED | render::KEY_EMISSIVE};
+    std::size_t lean = 0;
+    for (const std::string& name : m_library.names()) {
+        for (const std::uint32_t lights : layouts) {
+            for (const std::uint8_t flags : flag_sets) {
+                for (const std::uint8_t targets : {std::uint8_t{0}, render::TARGET_GEOMETRY}) {
+                    render::PipelineKey key;
+                    key.style = id(name.c_str());
+                    key.lights = lights;
+                    key.flags = flags;
+                    key.targets = targets;
+                    const gpu::PipelineDesc d =
+                        program(name.c_str()).specialize(key, m_library.targets());
+                    EXPECT_TRUE(std::filesystem::exists(shader_dir() / d.vertex_shader))
+                        << name << ": " << d.vertex_shader;
+                    EXPECT_TRUE(std::filesystem::exists(shader_dir() / d.fragment_shader))
+                        << name << ": " << d.fragment_shader;
+                    const auto suffix = [](const std::string& file) {
+                        return file.substr(file.find('.', file.find('.') + 1));
+                    };
+                    EXPECT_EQ(suffix(d.vertex_shader), suffix(d.fragment_shader))
+                        << name << ": " << d.vertex_shader << " with " << d.fragment_shader;
+                    lean += d.vertex_shader == "mesh.vert.v0.spv" ? 1 : 0;
+                }
+            }
+        }
+    }
+    EXPECT_GT(lean, 0u) << "plain under a sun declares none of the optional varyings";
+}
+
+TEST_F(StylePrograms, PlainUnderASunDeclaresNoOptionalVarying) {
+    const render::GpuLight sun{};
+    render::PipelineKey key;
+    key.style = id("plain");
+    key.lights = render::light_layout(std::span(&sun, 1));
+    const gpu::PipelineDesc plain = program("plain").specialize(key, m_library.targets());
+    EXPECT_EQ(plain.vertex_shader, "mesh.vert.v0.spv");
+    EXPECT_EQ(plain.fragment_shader, "plain.frag.v0.spv");
+    key.style = id("cel-hsl");
+    const gpu::PipelineDesc cel = program("cel-hsl").specialize(key, m_library.targets());
+    EXPECT_EQ(cel.vertex_shader, "mesh.vert.v4.spv") << "cel reads its style data from v_draw";
+    EXPECT_EQ(cel.fragment_shader, "cel.frag.v4.spv");
 }
 
 TEST_F(StylePrograms, KeyBitsComeFromCelParamsAndOutOfRangeBitsAreClamped) {

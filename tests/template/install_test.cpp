@@ -217,7 +217,8 @@ TEST(Install, ScaffoldedGameBuildsAgainstTheInstalledPackageAloneAndRunsHeadless
         << "the scene covers part of the frame";
     if (trace) {
         const std::string opened = read_file(trace_file);
-        EXPECT_NE(opened.find((prefix / "share/inkwell/shaders/cel.frag.spv").string()),
+        // cel.frag.spv or one of its varying sets (cel.frag.v4.spv, ...).
+        EXPECT_NE(opened.find((prefix / "share/inkwell/shaders/cel.frag.").string()),
                   std::string::npos)
             << "the trace shows the shaders read from the prefix";
         const std::vector<std::string> hits = lines_naming_inkwell_trees(opened);

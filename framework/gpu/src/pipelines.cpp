@@ -214,6 +214,11 @@ Result<PipelineId> Device::create_pipeline(const PipelineDesc& desc) {
                       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
                       {3, 0, VK_FORMAT_R32G32_SFLOAT, 36}};
         break;
+    case VertexLayout::MeshPositionNormal:
+        binding.stride = 44;
+        attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
+        break;
     case VertexLayout::Hud:
         binding.stride = 20;
         attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, 0},

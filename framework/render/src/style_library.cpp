@@ -57,10 +57,48 @@ void* StyleValue::slot(const Ops& ops) {
     return m_params.back().second.get();
 }
 
-gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets) {
+std::uint8_t surface_varyings(const PipelineKey& key, std::uint8_t style_reads) {
+    std::uint8_t v = style_reads & VARYINGS_ALL;
+    if (key.lights == LIGHTS_ANY) {
+        v |= VARYING_WORLD | VARYING_DRAW; // the loop's count, any light type
+    } else {
+        // light_layout(): bits 0-3 count + 1, two bits of type per light from bit 4, bit 20
+        // specular (the view direction needs the world position).
+        const std::uint32_t count = (key.lights & 0xfu) - 1u;
+        bool world = (key.lights & (1u << 20)) != 0;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const std::uint32_t type = (key.lights >> (4u + 2u * i)) & 3u;
+            world = world || type != static_cast<std::uint32_t>(scene::LightType::Directional);
+        }
+        if (world) {
+            v |= VARYING_WORLD;
+        }
+    }
+    if (has_geometry(key.targets)) {
+        v |= VARYING_WORLD | VARYING_DRAW; // view depth, id
+    }
+    if ((key.flags & KEY_TEXTURED) != 0) {
+        v |= VARYING_UV;
+    }
+    if ((key.flags & KEY_EMISSIVE) != 0) {
+        v |= VARYING_EMISSIVE;
+    }
+    return v;
+}
+
+std::string surface_shader(std::string_view source, std::uint8_t varyings) {
+    varyings &= VARYINGS_ALL;
+    return varyings == VARYINGS_ALL ? fmt::format("{}.spv", source)
+                                    : fmt::format("{}.v{}.spv", source, varyings);
+}
+
+gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets,
+                                      std::uint8_t varyings) {
     gpu::PipelineDesc d;
-    d.vertex_layout = gpu::VertexLayout::MeshSurface;
-    d.vertex_shader = "mesh.vert.spv";
+    // Without v_uv, mesh.vert reads no uv either: lavapipe fetches every attribute declared.
+    d.vertex_layout = (varyings & VARYING_UV) != 0 ? gpu::VertexLayout::MeshSurface
+                                                    : gpu::VertexLayout::MeshPositionNormal;
+    d.vertex_shader = surface_shader("mesh.vert", varyings);
     d.cull = (key.flags & KEY_DOUBLE_SIDED) != 0 ? gpu::CullMode::None : gpu::CullMode::Back;
     d.front_face = (key.flags & KEY_FRONT_CLOCKWISE) != 0 ? gpu::FrontFace::Clockwise
                                                           : gpu::FrontFace::CounterClockwise;

@@ -135,7 +135,8 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
     if (material.data.unlit) {
         key.flags |= KEY_UNLIT;
     }
-    if (glm::any(glm::greaterThan(material.data.emissive, glm::vec3(0.0f)))) {
+    // Any non-zero emission: without the flag the shaders read it as zero (surface_varyings).
+    if (glm::any(glm::notEqual(material.data.emissive, glm::vec3(0.0f)))) {
         key.flags |= KEY_EMISSIVE;
     }
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.

@@ -111,6 +111,11 @@ TEST(LightLayout, KeyFlagsSayWhetherTheMaterialEmitsOrIsUnlit) {
     material.data.unlit = true;
     EXPECT_NE(render::object_key_flags(material, mesh, glm::mat4(1.0f)).flags & render::KEY_UNLIT,
               0);
+    // A negative emission is not a glow, but still not zero: pipelines without the flag read
+    // the emission as zero (render::surface_varyings).
+    material.data.emissive = {-0.1f, 0.0f, 0.0f};
+    EXPECT_NE(
+        render::object_key_flags(material, mesh, glm::mat4(1.0f)).flags & render::KEY_EMISSIVE, 0);
 }
 
 class LightLayoutGpu : public test::RenderTest {
@@ -188,6 +193,19 @@ TEST_F(LightLayoutGpu, PointWithRangeAndSunDrawWhatTheLoopDraws) {
     render::GpuLight point = light_of(1, glm::vec3(0.0f));
     point.specular.w = 6.0f; // a range that cuts part of the torus off
     expect_specialised_matches_loop({point, sun(glm::vec3(0.0f))});
+}
+
+// Suns without specular: the specialised pipeline declares none of the optional varyings
+// (mesh.vert.v0.spv), the loop all of them.
+TEST_F(LightLayoutGpu, SunWithoutSpecularDrawsWhatTheLoopDraws) {
+    expect_specialised_matches_loop({sun(glm::vec3(0.0f))});
+}
+
+TEST_F(LightLayoutGpu, TwoSunsWithoutSpecularDrawWhatTheLoopDraws) {
+    render::GpuLight low = sun(glm::vec3(0.0f));
+    low.direction = {-0.6f, -0.2f, -0.7f, 0.0f};
+    low.diffuse = {0.2f, 0.3f, 0.6f, 0.0f};
+    expect_specialised_matches_loop({sun(glm::vec3(0.0f)), low});
 }
 
 TEST_F(LightLayoutGpu, TwoSunsWithSpecularDrawWhatTheLoopDraws) {

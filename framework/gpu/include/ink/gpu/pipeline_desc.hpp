@@ -18,6 +18,8 @@ enum class VertexLayout : std::uint8_t {
     /// ink::scene::Vertex without the outline normal (locations 0, 1, 3): the scene styles'
     /// mesh.vert, so lavapipe fetches no attribute the shader drops.
     MeshSurface,
+    /// ink::scene::Vertex's position and normal alone (locations 0, 1): mesh.vert without uv.
+    MeshPositionNormal,
     Hud, ///< 2D position, uv, RGBA8 colour (20 bytes, Dear ImGui's ImDrawVert)
 };
 

@@ -28,7 +28,7 @@ enum PipelineFlags : std::uint8_t {
     KEY_NO_UV = 1u << 4,           ///< the mesh has no texture coordinates (vertex layout bit)
     KEY_TEXTURED = 1u << 5,        ///< a base colour texture is sampled (material + UVs)
     KEY_UNLIT = 1u << 6,           ///< KHR_materials_unlit: the base colour, no lighting
-    KEY_EMISSIVE = 1u << 7,        ///< the material emits (emissive > 0): glows are computed
+    KEY_EMISSIVE = 1u << 7,        ///< the material emits (emissive != 0): glows are computed
 };
 
 /// PipelineKey::targets bits: what a pipeline writes besides colour and depth. The frame's pass

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -146,9 +147,37 @@ inline constexpr std::uint32_t SPEC_UNLIT = 17;
 /// Specialisation constant id of surface.glsl's EMISSIVE (the material emits: KEY_EMISSIVE).
 inline constexpr std::uint32_t SPEC_EMISSIVE = 18;
 
-/// Fills the parts every scene-pass pipeline shares (vertex layout, cull from the key's flags,
-/// depth, the targets the key's target bits name, the alpha-mask, texture, target-write and
-/// light-layout constants); styles then set their shaders and constants.
-gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets);
+/// The optional varyings between mesh.vert and a scene fragment shader (the INK_VARYING_* bits of
+/// styles/common/varyings.glsl); the normal and base colour are always there. lavapipe does not
+/// link the two stages, so every varying declared costs each vertex and triangle whether or not
+/// a fragment reads it (docs/perf.md): a pipeline declares only the ones it needs.
+enum SurfaceVaryings : std::uint8_t {
+    VARYING_WORLD = 1u << 0,    ///< v_world_pos: world position and view depth
+    VARYING_UV = 1u << 1,       ///< v_uv: texture coordinates
+    VARYING_DRAW = 1u << 2,     ///< v_draw: id, light count, style[0].xy (draw_style())
+    VARYING_EMISSIVE = 1u << 3, ///< v_emissive: the material's emission
+};
+/// Every optional varying: what a shader built without INK_VARYINGS declares.
+inline constexpr std::uint8_t VARYINGS_ALL = 15;
+
+/// The varyings a scene pipeline with this key needs: what surface.glsl and lighting.glsl read
+/// under its flags, targets and light layout (world position for point, spot or specular lights,
+/// a light loop of any count and the geometry target; uv when textured; v_draw for the loop and
+/// the geometry target; emission when the material emits), plus `style_reads`, what the style's
+/// own code reads whatever the key (cel: VARYING_DRAW for its style data).
+std::uint8_t surface_varyings(const PipelineKey& key, std::uint8_t style_reads);
+
+/// The SPIR-V file of `source` built with these varyings: "plain.frag" gives "plain.frag.spv"
+/// for VARYINGS_ALL, otherwise "plain.frag.v<N>.spv". The source must be listed as VARIED in its
+/// ink_add_shaders() call (cmake/shaders.cmake) with the bits its style always reads.
+std::string surface_shader(std::string_view source, std::uint8_t varyings);
+
+/// Fills the parts every scene-pass pipeline shares (vertex layout, mesh.vert for `varyings`,
+/// cull from the key's flags, depth, the targets the key's target bits name, the alpha-mask,
+/// texture, target-write and light-layout constants); styles then set their fragment shader
+/// (built with the same varyings: surface_shader()) and constants. A style that leaves
+/// `varyings` out gets them all, which any fragment shader that includes surface.glsl matches.
+gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets,
+                                      std::uint8_t varyings = VARYINGS_ALL);
 
 } // namespace ink::render
