@@ -97,7 +97,7 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     gpu::PipelineDesc d;
     // Without v_uv, mesh.vert reads no uv either: lavapipe fetches every attribute declared.
     d.vertex_layout = (varyings & VARYING_UV) != 0 ? gpu::VertexLayout::MeshSurface
-                                                    : gpu::VertexLayout::MeshPositionNormal;
+                                                   : gpu::VertexLayout::MeshPositionNormal;
     d.vertex_shader = surface_shader("mesh.vert", varyings);
     d.cull = (key.flags & KEY_DOUBLE_SIDED) != 0 ? gpu::CullMode::None : gpu::CullMode::Back;
     d.front_face = (key.flags & KEY_FRONT_CLOCKWISE) != 0 ? gpu::FrontFace::Clockwise
