@@ -28,12 +28,24 @@ vec3 cel_rgb(vec3 lit_encoded, vec3 base_encoded, int shades, float dark_floor) 
 }
 
 // cel-hsl: hue kept, saturation and lightness quantized with eq. 3, lightness never below
-// dark_floor.
+// dark_floor. hsl_to_rgb(rgb_to_hsl(c)) with S and L quantized, without computing the hue: a
+// colour is m + C u (eq. 13), u = (c - m) / C its place between its smallest and largest channel,
+// which the hue alone sets (eq. 11-12). So the result is m' + C' u, with C' and m' from the new
+// S and L (eq. 10, 13): the same colours to rounding, without the hue's sextant and wrap-arounds
+// (5 % less CPU time a cel-hsl frame on lavapipe, docs/perf.md).
 vec3 cel_hsl(vec3 lit_encoded, int shades, float dark_floor) {
-    vec3 hsl = rgb_to_hsl(lit_encoded);
-    hsl.y = quantize(hsl.y, shades);
-    hsl.z = max(quantize(hsl.z, shades), dark_floor);
-    return hsl_to_rgb(hsl);
+    vec3 c = lit_encoded;
+    float max_c = max(max(c.r, c.g), c.b);
+    float min_c = min(min(c.r, c.g), c.b);
+    float chroma = max_c - min_c;
+    float l = 0.5 * (max_c + min_c);    // eq. 8
+    float d = 1.0 - abs(2.0 * l - 1.0); // eq. 9's denominator
+    float s = d > 0.0 ? clamp(chroma / d, 0.0, 1.0) : 0.0;
+    vec3 u = chroma > 0.0 ? (c - vec3(min_c)) / chroma : vec3(0.0); // greys: hue 0, no chroma
+    float s_cel = quantize(s, shades);
+    float l_cel = max(quantize(l, shades), dark_floor);
+    float chroma_cel = (1.0 - abs(2.0 * l_cel - 1.0)) * s_cel; // eq. 10
+    return vec3(l_cel - 0.5 * chroma_cel) + chroma_cel * u;    // eq. 13
 }
 
 // cel-bands intensity: sRGB-encoded luminance of the light (diffuse + specular + ambient).
