@@ -7,7 +7,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # it into <prefix>/share/inkwell/shaders, unless the shader belongs to a test (under tests/).
 # A VARIED entry (e.g. cel/cel.frag@4) is also built once per set of optional varyings that
 # includes the given bits (styles/common/varyings.glsl, render::SurfaceVaryings): <name>.v<N>.spv
-# with INK_VARYINGS=N, for every N below 15 (all of them, the plain <name>.spv).
+# with INK_VARYINGS=N, for every N below 15 (all four bits is <name>.spv itself).
 function(ink_add_shaders target)
     cmake_parse_arguments(ARG "" "" "SOURCES;VARIED;INCLUDE_DIRS" ${ARGN})
     set(outputs)
@@ -20,6 +20,9 @@ function(ink_add_shaders target)
         list(APPEND builds "${src}@")
     endforeach()
     foreach(entry IN LISTS ARG_VARIED)
+        if(NOT entry MATCHES "^[^@]+@[0-9]+$")
+            message(FATAL_ERROR "ink_add_shaders: VARIED ${entry}: want <source>@<bits>")
+        endif()
         string(REPLACE "@" ";" parts ${entry})
         list(GET parts 0 src)
         list(GET parts 1 required)
