@@ -62,12 +62,11 @@ std::uint8_t surface_varyings(const PipelineKey& key, std::uint8_t style_reads) 
     if (key.lights == LIGHTS_ANY) {
         v |= VARYING_WORLD | VARYING_DRAW; // the loop's count, any light type
     } else {
-        // light_layout(): bits 0-3 count + 1, two bits of type per light from bit 4, bit 20
-        // specular (the view direction needs the world position).
-        const std::uint32_t count = (key.lights & 0xfu) - 1u;
-        bool world = (key.lights & (1u << 20)) != 0;
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const std::uint32_t type = (key.lights >> (4u + 2u * i)) & 3u;
+        // Specular needs the view direction, other lights than suns their distance.
+        const std::uint32_t types = layout_light_types(key.lights);
+        bool world = layout_has_specular(key.lights);
+        for (std::uint32_t i = 0; i < layout_light_count(key.lights); ++i) {
+            const std::uint32_t type = (types >> (2u * i)) & 3u;
             world = world || type != static_cast<std::uint32_t>(scene::LightType::Directional);
         }
         if (world) {
@@ -136,9 +135,10 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
         d.spec_constants.push_back({SPEC_EMISSIVE, 1u});
     }
     if (key.lights != LIGHTS_ANY) {
-        d.spec_constants.push_back({SPEC_LIGHT_COUNT, (key.lights & 0xfu) - 1u});
-        d.spec_constants.push_back({SPEC_LIGHT_TYPES, (key.lights >> 4) & 0xffffu});
-        d.spec_constants.push_back({SPEC_LIGHT_SPECULAR, (key.lights >> 20) & 1u});
+        d.spec_constants.push_back({SPEC_LIGHT_COUNT, layout_light_count(key.lights)});
+        d.spec_constants.push_back({SPEC_LIGHT_TYPES, layout_light_types(key.lights)});
+        d.spec_constants.push_back(
+            {SPEC_LIGHT_SPECULAR, layout_has_specular(key.lights) ? 1u : 0u});
     }
     return d;
 }

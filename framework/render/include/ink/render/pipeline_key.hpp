@@ -53,6 +53,20 @@ constexpr std::uint8_t geometry_layout(std::uint8_t targets) {
 /// count): the fallback when a frame's light layout was not prewarmed.
 inline constexpr std::uint32_t LIGHTS_ANY = 0;
 
+/// A PipelineKey::lights other than LIGHTS_ANY, taken apart as render::light_layout() packs it:
+/// bits 0-3 the light count + 1, two bits of type per light from bit 4 (scene::LightType), bit 20
+/// whether any light has a specular colour.
+constexpr std::uint32_t layout_light_count(std::uint32_t lights) {
+    return (lights & 0xfu) - 1u;
+}
+/// The two type bits of every light, light 0 lowest (LIGHT_TYPES in lighting.glsl).
+constexpr std::uint32_t layout_light_types(std::uint32_t lights) {
+    return (lights >> 4) & 0xffffu;
+}
+constexpr bool layout_has_specular(std::uint32_t lights) {
+    return ((lights >> 20) & 1u) != 0;
+}
+
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.
 struct PipelineKey {
     scene::StyleId style = 0;          ///< registered style (render::StyleLibrary)
