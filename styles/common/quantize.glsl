@@ -32,7 +32,7 @@ vec3 cel_rgb(vec3 lit_encoded, vec3 base_encoded, int shades, float dark_floor) 
 // colour is m + C u (eq. 13), u = (c - m) / C its place between its smallest and largest channel,
 // which the hue alone sets (eq. 11-12). So the result is m' + C' u, with C' and m' from the new
 // S and L (eq. 10, 13): the same colours to rounding, without the hue's sextant and wrap-arounds
-// (5 % less CPU time a cel-hsl frame on lavapipe, docs/perf.md).
+// (about 4 % less CPU time a cel-hsl frame on lavapipe, docs/perf.md).
 vec3 cel_hsl(vec3 lit_encoded, int shades, float dark_floor) {
     vec3 c = lit_encoded;
     float max_c = max(max(c.r, c.g), c.b);
