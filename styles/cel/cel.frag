@@ -3,8 +3,9 @@
 // cel-rgb, cel-hsl and cel-bands: the paper's lighting in linear space, then a quantizer on the
 // sRGB-encoded result (quantize.glsl, cel.glsl). Inputs: surface.glsl varyings, frame lights,
 // ObjectData .emissive (w = 1: unlit) and the style data CelStyle writes: style[0].y dark floor
-// (read from its copy in the push constants, DrawConstants::style), style[1] thresholds,
-// style[2 + band] band colours (cel-bands, which writes its first two thresholds at style[0].xy).
+// (read from its copy in the push constants, DrawConstants::style), style[2 + band] band colours
+// and, for cel-bands, its thresholds as linear luminance: the first two at style[0].xy, all of
+// them at style[6] (style[1] keeps them as given).
 // Specialisation constants: 0 CEL_MODE (0 cel-rgb, 1 cel-hsl, 2 cel-bands), 1 SHADES (n_s of
 // cel-rgb / cel-hsl), 2 BANDS (cel-bands band count, 1..4). CEL_MODE is folded away when the
 // pipeline is specialised: no per-pixel branch on the style.
@@ -30,6 +31,6 @@ void main() {
     if (!UNLIT) {
         light = surface_light(n);
     }
-    o_color = vec4(cel_shade(base, emissive, light, 1.0, 0), base.a);
+    o_color = vec4(cel_shade(base, emissive, light, 0), base.a);
     write_gbuffer();
 }

@@ -1,5 +1,7 @@
 #include "cel/cel_style.hpp"
 
+#include "common/color_math.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -72,6 +74,10 @@ void write_cel_params(const CelParams& p, render::StyleData& out, std::size_t fi
     out[first + 1] = {p.thresholds[0], p.thresholds[1], p.thresholds[2], p.thresholds[3]};
     for (std::size_t i = 0; i < MAX_BANDS; ++i) {
         out[first + 2 + i] = glm::vec4(p.band_colors[i], 1.0f);
+        // cel.glsl compares the light's linear luminance with these, as the encoded intensity
+        // with the thresholds (the shaders' encode rises): no encode per pixel.
+        out[first + 6][static_cast<glm::length_t>(i)] =
+            color::srgb_encode_fit_inverse(p.thresholds[i]);
     }
 }
 
@@ -112,9 +118,9 @@ void CelStyle::write_object(const ecs::World& world, ecs::Entity e, render::Styl
     write_cel_params(params, out);
     if (m_mode == CelMode::Bands) {
         // cel-bands reads no shades or dark floor: style[0].xy (the push constants' copy) hold
-        // its first two thresholds instead, all it needs up to three bands.
-        out[0].x = params.thresholds[0];
-        out[0].y = params.thresholds[1];
+        // its first two thresholds instead, decoded (style[6]), all it needs up to three bands.
+        out[0].x = out[6].x;
+        out[0].y = out[6].y;
     }
 }
 

@@ -31,6 +31,38 @@ glm::vec3 srgb_decode(glm::vec3 encoded) {
     return {decode1(encoded.r), decode1(encoded.g), decode1(encoded.b)};
 }
 
+float srgb_encode_fit(float linear) {
+    const float x = std::clamp(linear, 0.0f, 1.0f);
+    if (x <= 0.0031308f) {
+        return x * 12.92f;
+    }
+    const float s1 = std::sqrt(x);
+    const float s2 = std::sqrt(s1);
+    const float s3 = std::sqrt(s2);
+    return 0.64238559f * s1 + 0.71208903f * s2 - 0.33686147f * s3 - 0.01756997f * x;
+}
+
+float srgb_encode_fit_inverse(float encoded) {
+    if (srgb_encode_fit(1.0f) < encoded) {
+        return std::nextafter(1.0f, 2.0f);
+    }
+    // Bisection over the floats of [0, 1]: the fit rises, so the first float that reaches.
+    float low = 0.0f;
+    float high = 1.0f;
+    if (srgb_encode_fit(low) >= encoded) {
+        return low;
+    }
+    while (std::nextafter(low, high) < high) {
+        const float mid = low + 0.5f * (high - low);
+        if (srgb_encode_fit(mid) >= encoded) {
+            high = mid;
+        } else {
+            low = mid;
+        }
+    }
+    return high;
+}
+
 glm::vec3 rgb_to_hsl(glm::vec3 c) {
     const float max_c = std::max(std::max(c.r, c.g), c.b); // eq. 4: M = max(R, G, B)
     const float min_c = std::min(std::min(c.r, c.g), c.b); // eq. 5: m = min(R, G, B)

@@ -21,6 +21,12 @@ inline constexpr glm::vec3 LUMA{0.2126f, 0.7152f, 0.0722f};
 glm::vec3 srgb_encode(glm::vec3 linear);
 /// sRGB decoding of an encoded colour clamped to [0, 1].
 glm::vec3 srgb_decode(glm::vec3 encoded);
+/// The shaders' srgb_encode (color.glsl): the curve's power segment as a fit in x^(1/2),
+/// x^(1/4), x^(1/8) and x, within 0.012 / 255 of srgb_encode(), of `linear` clamped to [0, 1].
+float srgb_encode_fit(float linear);
+/// The smallest linear value that srgb_encode_fit() takes to `encoded` or above (past 1 when
+/// none does): a threshold on the shaders' encoded values as a threshold on linear ones.
+float srgb_encode_fit_inverse(float encoded);
 
 /// RGB in [0, 1] to HSL (eq. 4-9): hue in turns [0, 1), saturation and lightness in [0, 1].
 /// Greys (C = 0) get hue 0 and saturation 0.

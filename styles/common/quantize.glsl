@@ -27,6 +27,39 @@ vec3 cel_rgb(vec3 lit_encoded, vec3 base_encoded, int shades, float dark_floor) 
     return max(quantize(lit_encoded, shades), dark_floor * base_encoded);
 }
 
+// The linear value srgb_encode (the shaders' fit, color.glsl) takes to `encoded`: the exact
+// curve's decode, refined by Newton's method on the fit. Meant for constants, which fold when
+// the pipeline is built; the fit rises everywhere, so one root.
+float srgb_encode_inverse(float encoded) {
+    float x = srgb_decode(vec3(encoded)).x;
+    if (x > 0.0031308) {
+        for (int i = 0; i < 3; ++i) {
+            float s1 = sqrt(x);
+            float s2 = sqrt(s1);
+            float s3 = sqrt(s2);
+            float slope = 0.64238559 / (2.0 * s1) + 0.71208903 / (4.0 * s2 * s2 * s2) -
+                          0.33686147 / (8.0 * s3 * s3 * s3 * s3 * s3 * s3 * s3) - 0.01756997;
+            x -= (srgb_encode(x) - encoded) / slope;
+        }
+    }
+    return x;
+}
+
+// quantize(srgb_encode(lit), shades) without encoding: eq. 3 rounds the encoded value up at
+// (j + 0.5) / n_s, which the linear value passes where srgb_encode reaches it. With n_s a
+// specialisation constant those n_s steps fold to constants, so a channel costs n_s compares
+// instead of three square roots and the rounding (about 8 % of a cel-rgb frame with n_s = 4 on
+// lavapipe, docs/perf.md). The same levels as the encoded path, but for a value within float
+// rounding of a step.
+vec3 quantize_linear(vec3 lit, int shades) {
+    vec3 level = vec3(0.0);
+    for (int j = 0; j < shades; ++j) {
+        float step_at = srgb_encode_inverse((float(j) + 0.5) / float(shades));
+        level += vec3(greaterThanEqual(lit, vec3(step_at)));
+    }
+    return level / float(shades);
+}
+
 // cel-hsl: hue kept, saturation and lightness quantized with eq. 3, lightness never below
 // dark_floor. hsl_to_rgb(rgb_to_hsl(c)) with S and L quantized, without computing the hue: a
 // colour is m + C u (eq. 13), u = (c - m) / C its place between its smallest and largest channel,
@@ -51,6 +84,13 @@ vec3 cel_hsl(vec3 lit_encoded, int shades, float dark_floor) {
 // cel-bands intensity: sRGB-encoded luminance of the light (diffuse + specular + ambient).
 float band_intensity(vec3 light) {
     return srgb_encode(dot(light, INK_LUMA));
+}
+
+// The same luminance before encoding, for thresholds given as linear luminance
+// (write_cel_params writes them: a compare with those decides as band_intensity's with the
+// thresholds, srgb_encode being increasing).
+float band_luminance(vec3 light) {
+    return dot(light, INK_LUMA);
 }
 
 // Band i covers [thresholds[i-1], thresholds[i]); band 0 starts at 0, the last has no upper end.

@@ -86,9 +86,9 @@ void main() {
         bool glow = EMISSIVE && !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
         color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;
     } else if (COMBINE == COMBINE_CEL_THEN_HATCH) {
-        color = cel_shade(base, emissive, light, 1.0, 1) * tam; // eq. 16
+        color = cel_shade(base, emissive, light, 1) * tam; // eq. 16
     } else {
-        color = cel_shade(base, emissive, light, tam, 1);
+        color = cel_shade_scaled(base, emissive, light, tam, 1);
     }
     o_color = vec4(color, base.a);
     write_gbuffer();

@@ -2,6 +2,7 @@
 // key bits specialise, the key bits and style data they take from CelParams, and the scene
 // targets a key's target bits select.
 #include "cel/cel_style.hpp"
+#include "common/color_math.hpp"
 
 #include <ink/core/paths.hpp>
 #include <ink/ecs/world.hpp>
@@ -220,12 +221,20 @@ TEST_F(StylePrograms, CelParamsFillTheStyleData) {
     p.band_colors = {glm::vec3(0.1f), glm::vec3(0.2f, 0.3f, 0.4f), glm::vec3(0.5f),
                      glm::vec3(1.0f)};
     const render::StyleData d = of("cel-bands", &p).second;
-    EXPECT_EQ(d[0], glm::vec4(0.1f, 0.2f, 4.0f, 0.0f))
-        << "cel-bands: its first two thresholds where cel-rgb has shades and dark floor";
+    // cel.frag compares linear luminance: the thresholds decoded, 0.2 to 0.0331 (IEC 61966-2-1),
+    // on the shaders' fit of the curve.
+    const glm::vec4 linear = d[6];
+    EXPECT_NEAR(linear.y, 0.0331048f, 1e-4f);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(linear[i], styles::color::srgb_encode_fit_inverse(p.thresholds[i])) << i;
+    }
+    EXPECT_EQ(d[0], glm::vec4(linear.x, linear.y, 4.0f, 0.0f))
+        << "cel-bands: its first two thresholds, decoded, where cel-rgb has shades and dark floor";
     EXPECT_EQ(of("cel-rgb", &p).second[0], glm::vec4(5.0f, 0.2f, 4.0f, 0.0f));
-    EXPECT_EQ(d[1], glm::vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    EXPECT_EQ(d[1], glm::vec4(0.1f, 0.2f, 0.3f, 1.0f)) << "as given, for the C++ reference";
     EXPECT_EQ(d[3], glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));
-    EXPECT_EQ(d[6], glm::vec4(0.0f)) << "data past the cel block is left alone";
+    EXPECT_EQ(of("cel-rgb", &p).second[6], linear) << "every cel model writes them";
+    EXPECT_EQ(d[7], glm::vec4(0.0f)) << "data past the cel block is left alone";
     EXPECT_EQ(of("plain", &p).second[0], glm::vec4(0.0f)) << "plain writes no style data";
 }
 

@@ -40,6 +40,23 @@ std::vector<glm::vec3> rgb_grid(int n) {
     return out;
 }
 
+// The shaders' fit stays within 0.012 / 255 of the curve, and its inverse is the first float
+// that reaches: cel.glsl's linear thresholds decide as the encoded ones did.
+TEST(ColorMath, EncodeFitInverseIsTheFirstFloatThatReaches) {
+    for (int i = 0; i <= 1000; ++i) {
+        const float x = static_cast<float>(i) / 1000.0f;
+        EXPECT_NEAR(srgb_encode_fit(x), srgb_encode(glm::vec3(x)).x, 0.012f / 255.0f + 1e-7f) << x;
+    }
+    for (float e : {0.01f, 0.0404f, 0.125f, 0.2f, 0.25f, 0.375f, 0.6f, 0.85f, 0.999f}) {
+        const float x = srgb_encode_fit_inverse(e);
+        EXPECT_GE(srgb_encode_fit(x), e) << e;
+        EXPECT_LT(srgb_encode_fit(std::nextafter(x, 0.0f)), e) << e;
+        EXPECT_NEAR(x, srgb_decode(glm::vec3(e)).x, 1e-4f) << e;
+    }
+    EXPECT_EQ(srgb_encode_fit_inverse(0.0f), 0.0f);
+    EXPECT_GT(srgb_encode_fit_inverse(1.5f), 1.0f) << "out of reach: past every light";
+}
+
 TEST(ColorMath, KnownRgbToHsl) {
     // Primaries and secondaries: full saturation, L = 0.5, hue at each sextant start.
     expect_vec_near(rgb_to_hsl({1, 0, 0}), {0.0f, 1.0f, 0.5f}, EPS, "red");

@@ -329,6 +329,8 @@ TEST_F(HatchParsing, KeyBitsAndStyleDataComeFromTheParams) {
     EXPECT_FLOAT_EQ(data[0].y, 0.0f) << "stipple is not uploaded yet: drawn with the default";
     EXPECT_FLOAT_EQ(data[0].z, 7.0f) << "ladder top T + 1";
     EXPECT_FLOAT_EQ(data[1].x, 7.0f) << "the cel data follows from style[1]";
+    EXPECT_FLOAT_EQ(data[7].x, styles::color::srgb_encode_fit_inverse(data[2].x))
+        << "and ends with its thresholds as linear luminance, in the last row";
     // Defaults without params: two-tone on UVs, combined with cel-hsl n_s = 4.
     const ecs::Entity bare = m_world.create();
     EXPECT_EQ(HatchKey::unpack(hatch.key_bits(m_world, bare)).blend, HatchBlend::TwoTone);
