@@ -42,7 +42,7 @@ vec3 cel_shade_as(vec4 base, vec4 emissive, LightSum light, bool scaled, float p
         // One load from the object's uniform block, indexed by the band (a local array indexed
         // per pixel would go to scratch memory).
         int band = band_index(intensity, thresholds, BANDS);
-        color = srgb_encode(base.rgb) * draw_object.object.style[first + 2 + band].rgb;
+        color = surface_base_encoded(base) * draw_object.object.style[first + 2 + band].rgb;
         // Emission glows on top of the band. A select, not an if: lavapipe 22.3 recompiles a
         // shader whose branch depends on push constants alone at every push (docs/perf.md).
         bool glow = EMISSIVE && !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));

@@ -134,6 +134,8 @@ gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,
     d.fragment_shader = render::surface_shader("cel.frag", varyings);
     d.spec_constants.push_back({CEL_CONSTANT_MODE, static_cast<std::uint32_t>(m_mode)});
     if (m_mode == CelMode::Bands) {
+        // cel-bands reads the base colour only encoded (the band colour multiplies it).
+        render::encode_base_per_vertex(key, d);
         d.spec_constants.push_back(
             {CEL_CONSTANT_BANDS, std::clamp<std::uint32_t>(key.style_bits, 1, MAX_BANDS)});
     } else {

@@ -30,7 +30,8 @@ layout(constant_id = 17) const bool UNLIT = false;
 // (cel-bands, hatch) compute it only then: both sides of a select cost every pixel on lavapipe.
 layout(constant_id = 18) const bool EMISSIVE = false;
 
-// Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK).
+// Base colour in linear RGBA: material factor times texture (alpha-tested when ALPHA_MASK); its
+// rgb encoded when BASE_ENCODED (read it with surface_base_encoded()).
 vec4 surface_base_color() {
     vec4 c = v_base_color;
     if (TEXTURED) {
@@ -42,6 +43,11 @@ vec4 surface_base_color() {
         discard;
     }
     return c;
+}
+
+// The base colour (surface_base_color()) sRGB-encoded: as mesh.vert passed it when BASE_ENCODED.
+vec3 surface_base_encoded(vec4 base) {
+    return BASE_ENCODED ? base.rgb : srgb_encode(base.rgb);
 }
 
 // Writes the geometry target when the frame has it (every style calls it): the surface's

@@ -44,7 +44,10 @@ layout(location = 4) flat INK_VARYING uvec4 v_draw;
 #elif !defined(INK_VERTEX_STAGE)
 const uvec4 v_draw = uvec4(0u);
 #endif
-layout(location = 5) flat INK_VARYING vec4 v_base_color; // draw.base_color
+// draw.base_color; its rgb sRGB-encoded when BASE_ENCODED (render::SPEC_BASE_ENCODED, which
+// pipelines set only where no linear base colour is read and no texture multiplies it).
+layout(location = 5) flat INK_VARYING vec4 v_base_color;
+layout(constant_id = 19) const bool BASE_ENCODED = false;
 #if INK_HAS_VARYING(INK_VARYING_EMISSIVE)
 layout(location = 6) flat INK_VARYING vec4 v_emissive; // draw.emissive
 #elif !defined(INK_VERTEX_STAGE)

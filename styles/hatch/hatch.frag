@@ -81,7 +81,7 @@ void main() {
     float tam = hatch_tone(tam_ladder(BLEND, lightness, h.z), h);
     vec3 color;
     if (COMBINE == COMBINE_NONE) {
-        color = srgb_encode(base.rgb) * tam;
+        color = surface_base_encoded(base) * tam;
         // A select, not an if: see cel.glsl.
         bool glow = EMISSIVE && !unlit && any(greaterThan(emissive.rgb, vec3(0.0)));
         color = glow ? min(color + srgb_encode(emissive.rgb), vec3(1.0)) : color;

@@ -188,6 +188,11 @@ gpu::PipelineDesc HatchStyle::specialize(const render::PipelineKey& key,
         }
     }
     d.spec_constants.push_back({HATCH_CONSTANT_COMBINE, static_cast<std::uint32_t>(combine)});
+    // Hatching alone and with cel-bands read the base colour only encoded; cel-rgb and cel-hsl
+    // light the linear one.
+    if (!m_combined || k.cel == CelModel::Bands) {
+        render::encode_base_per_vertex(key, d);
+    }
     return d;
 }
 

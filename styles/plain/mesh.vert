@@ -10,6 +10,7 @@
 #include "frame.glsl"
 #include "draw.glsl"
 #include "varyings.glsl"
+#include "color.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -35,7 +36,8 @@ void main() {
 #if INK_HAS_VARYING(INK_VARYING_DRAW)
     v_draw = uvec4(draw.id, uint(frame.params.z), floatBitsToUint(draw.style));
 #endif
-    v_base_color = draw.base_color;
+    v_base_color = BASE_ENCODED ? vec4(srgb_encode(draw.base_color.rgb), draw.base_color.a)
+                                : draw.base_color;
 #if INK_HAS_VARYING(INK_VARYING_EMISSIVE)
     v_emissive = draw.emissive;
 #endif

@@ -96,6 +96,24 @@ TEST_F(StylePrograms, CelVariantsAreSpecialisationConstants) {
     EXPECT_EQ(hsl.depth_format, m_library.targets().depth);
 }
 
+// Styles that read the base colour only encoded have mesh.vert encode it, unless a texture
+// multiplies the linear colour; cel-rgb and cel-hsl light the linear one.
+TEST_F(StylePrograms, OnlyEncodedBaseReadersEncodeItPerVertex) {
+    for (const char* name : {"cel-bands", "hatch"}) {
+        EXPECT_EQ(constant(specialize(name, 3), render::SPEC_BASE_ENCODED), 1u) << name;
+        render::PipelineKey textured;
+        textured.style = id(name);
+        textured.style_bits = 3;
+        textured.flags = render::KEY_TEXTURED;
+        EXPECT_FALSE(has_constant(program(name).specialize(textured, m_library.targets()),
+                                  render::SPEC_BASE_ENCODED))
+            << name << ", textured";
+    }
+    for (const char* name : {"plain", "cel-rgb", "cel-hsl", "combined"}) {
+        EXPECT_FALSE(has_constant(specialize(name, 4), render::SPEC_BASE_ENCODED)) << name;
+    }
+}
+
 // The scene pipelines leave the outline normal out of their vertex input (only the hull reads
 // it), and the uv too unless the material is textured: lavapipe fetches every attribute a
 // pipeline declares.

@@ -143,6 +143,12 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     return d;
 }
 
+void encode_base_per_vertex(const PipelineKey& key, gpu::PipelineDesc& desc) {
+    if ((key.flags & KEY_TEXTURED) == 0) {
+        desc.spec_constants.push_back({SPEC_BASE_ENCODED, 1u});
+    }
+}
+
 Result<scene::StyleId> StyleLibrary::add(std::unique_ptr<StyleProgram> program) {
     INK_CHECK(program != nullptr, "StyleLibrary::add: null program");
     const std::string name(program->name());

@@ -383,6 +383,16 @@ TEST_F(HatchParsing, VariantsAreSpecialisationConstantsAndMeshesWithoutUvsGoTrip
     EXPECT_EQ(constant(c, HATCH_CONSTANT_CEL_MODE), 2u);
     EXPECT_EQ(constant(c, HATCH_CONSTANT_BANDS), 3u);
     EXPECT_NE(gpu::hash(c), gpu::hash(uv));
+    // Hatching alone and with cel-bands read the base colour only encoded (mesh.vert encodes
+    // it); cel-rgb and cel-hsl light the linear colour.
+    EXPECT_EQ(constant(c, render::SPEC_BASE_ENCODED), 1u);
+    EXPECT_EQ(constant(uv, render::SPEC_BASE_ENCODED), 1u);
+    k.cel = CelModel::Hsl;
+    key.style_bits = k.pack();
+    for (const gpu::SpecConstant& s :
+         combined.specialize(key, render::SceneTargets{}).spec_constants) {
+        EXPECT_NE(s.id, render::SPEC_BASE_ENCODED) << "combined with cel-hsl";
+    }
 }
 
 TEST_F(HatchParsing, AddTamRegistersFromCode) {

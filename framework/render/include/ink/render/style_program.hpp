@@ -146,6 +146,11 @@ inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
 inline constexpr std::uint32_t SPEC_UNLIT = 17;
 /// Specialisation constant id of surface.glsl's EMISSIVE (the material emits: KEY_EMISSIVE).
 inline constexpr std::uint32_t SPEC_EMISSIVE = 18;
+/// Specialisation constant id of varyings.glsl's BASE_ENCODED, read by mesh.vert and the fragment
+/// shader: v_base_color.rgb holds the base colour sRGB-encoded, encoded once a vertex instead of
+/// once a pixel (surface_base_encoded()). Only for styles that read no linear base colour, and
+/// untextured materials (a texture multiplies the linear colour): encode_base_per_vertex().
+inline constexpr std::uint32_t SPEC_BASE_ENCODED = 19;
 
 /// The optional varyings between mesh.vert and a scene fragment shader (the INK_VARYING_* bits of
 /// styles/common/varyings.glsl); the normal and base colour are always there. lavapipe does not
@@ -179,5 +184,10 @@ std::string surface_shader(std::string_view source, std::uint8_t varyings);
 /// `varyings` out gets them all, which any fragment shader that includes surface.glsl matches.
 gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets& targets,
                                       std::uint8_t varyings = VARYINGS_ALL);
+
+/// For a style whose fragment shader reads the base colour only sRGB-encoded
+/// (surface_base_encoded()): sets SPEC_BASE_ENCODED unless the key is textured, so mesh.vert
+/// encodes the base colour once a vertex. On lavapipe that is about 3 % of a cel-bands frame.
+void encode_base_per_vertex(const PipelineKey& key, gpu::PipelineDesc& desc);
 
 } // namespace ink::render
