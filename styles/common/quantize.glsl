@@ -48,7 +48,7 @@ float srgb_encode_inverse(float encoded) {
 // quantize(srgb_encode(lit), shades) without encoding: eq. 3 rounds the encoded value up at
 // (j + 0.5) / n_s, which the linear value passes where srgb_encode reaches it. With n_s a
 // specialisation constant those n_s steps fold to constants, so a channel costs n_s compares
-// instead of three square roots and the rounding (about 8 % of a cel-rgb frame with n_s = 4 on
+// instead of three square roots and the rounding (7-10 % of a cel-rgb frame with n_s = 4 on
 // lavapipe, docs/perf.md). The same levels as the encoded path, but for a value within float
 // rounding of a step.
 vec3 quantize_linear(vec3 lit, int shades) {
