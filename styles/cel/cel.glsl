@@ -18,9 +18,9 @@ const int INK_LINEAR_STEPS_MAX = 8;
 //
 // `scaled` false: cel itself (cel.frag, combined with cel first). The quantizers work before
 // the encode (quantize_linear up to INK_LINEAR_STEPS_MAX shades, thresholds against linear
-// luminance), which spares the lit colour its sRGB encode. `scaled` true: the TAM value `pre` multiplies the encoded quantizer
-// input (combined with hatching first), so the quantizers work on encoded values. Callers pass
-// literals, so the other path folds away.
+// luminance), which spares the lit colour its sRGB encode. `scaled` true: the TAM value `pre`
+// multiplies the encoded quantizer input (combined with hatching first), so the quantizers work
+// on encoded values. Callers pass literals, so the other path folds away.
 vec3 cel_shade_as(vec4 base, vec4 emissive, LightSum light, bool scaled, float pre, int first) {
     bool unlit = UNLIT; // KHR_materials_unlit: shaded as if fully lit
     vec3 light_sum = light.diffuse + light.specular;

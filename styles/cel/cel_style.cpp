@@ -2,6 +2,8 @@
 
 #include "common/color_math.hpp"
 
+#include <ink/core/check.hpp>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -70,6 +72,7 @@ Result<void> parse_cel_params(JsonReader& in, CelParams& p) {
 }
 
 void write_cel_params(const CelParams& p, render::StyleData& out, std::size_t first) {
+    INK_CHECK(first + 6 < out.size(), "write_cel_params: the cel data runs past the style data");
     out[first] = {static_cast<float>(p.shades), p.dark_floor, static_cast<float>(p.bands), 0.0f};
     out[first + 1] = {p.thresholds[0], p.thresholds[1], p.thresholds[2], p.thresholds[3]};
     for (std::size_t i = 0; i < MAX_BANDS; ++i) {

@@ -26,7 +26,8 @@ inline constexpr std::uint32_t CEL_CONSTANT_BANDS = 2;
 Result<void> parse_cel_params(JsonReader& in, CelParams& out);
 /// Writes CelParams into style data from `first` on: [first] = (n_s, dark floor, bands, 0),
 /// [first + 1] = thresholds, [first + 2 .. first + 5] = band colours, [first + 6] = the
-/// thresholds as linear luminance (srgb_decode). `first` is at most STYLE_DATA_VEC4S - 7.
+/// thresholds as linear luminance (color::srgb_encode_fit_inverse). `first` is at most
+/// STYLE_DATA_VEC4S - 7.
 void write_cel_params(const CelParams& p, render::StyleData& out, std::size_t first = 0);
 
 /// One of the three cel shading models (mesh.vert + cel.frag). Key bits: n_s (cel-rgb, cel-hsl)
