@@ -3,9 +3,11 @@
 // diffuse and Phong specular. Needs frame.glsl.
 // Specialisation constants 14-16, the frame's light layout (render::light_layout): LIGHT_COUNT
 // lights (-1: loop over the frame's count, for any lights), light i of type
-// (LIGHT_TYPES >> 2i) & 3, LIGHT_SPECULAR false when no light has a specular colour. With a known
+// (LIGHT_TYPES >> 2i) & 3, with a specular colour if bit i of LIGHT_SPECULAR is set. With a known
 // count the loop unrolls and each light's type folds to one path: llvmpipe shades a whole block
-// of pixels at once and would otherwise run every path and gather every light field per pixel.
+// of pixels at once and would otherwise run every path and gather every light field per pixel. A
+// light without specular (a fill sun) skips its reflection and power (a light's specular
+// colour of zero adds exactly zero).
 //
 // The loop's count (LIGHTS_ANY pipelines) is a parameter, not read here from the frame
 // uniforms: Mesa 22.3's lavapipe "inlines" uniform values that control loops and recompiles the
@@ -16,7 +18,7 @@
 
 layout(constant_id = 14) const int LIGHT_COUNT = -1;
 layout(constant_id = 15) const uint LIGHT_TYPES = 0u;
-layout(constant_id = 16) const bool LIGHT_SPECULAR = true;
+layout(constant_id = 16) const uint LIGHT_SPECULAR = 0xffu;
 
 // Light arriving at a surface point, split so styles can use the diffuse part alone.
 struct LightSum {
@@ -52,7 +54,8 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
         }
         float diffuse = max(dot(n, l), 0.0) * cone;
         vec3 r = reflect(-l, n);
-        float specular = LIGHT_SPECULAR && diffuse > 0.0
+        bool shiny = LIGHT_COUNT < 0 || ((LIGHT_SPECULAR >> i) & 1u) != 0;
+        float specular = shiny && diffuse > 0.0
                              ? pow(max(dot(r, view_dir), 0.0), shininess) * cone
                              : 0.0;
         sum.diffuse += dfo * (light.diffuse.rgb * diffuse + light.ambient.rgb);

@@ -137,8 +137,7 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
     if (key.lights != LIGHTS_ANY) {
         d.spec_constants.push_back({SPEC_LIGHT_COUNT, layout_light_count(key.lights)});
         d.spec_constants.push_back({SPEC_LIGHT_TYPES, layout_light_types(key.lights)});
-        d.spec_constants.push_back(
-            {SPEC_LIGHT_SPECULAR, layout_has_specular(key.lights) ? 1u : 0u});
+        d.spec_constants.push_back({SPEC_LIGHT_SPECULAR, layout_specular_lights(key.lights)});
     }
     return d;
 }

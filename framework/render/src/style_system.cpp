@@ -151,16 +151,20 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
 }
 
 std::uint32_t light_layout(std::span<const GpuLight> lights) {
-    // Bits 0-3: count + 1 (0 is LIGHTS_ANY); 4-19: two bits of type per light; 20: specular.
+    // Bits 0-3: count + 1 (0 is LIGHTS_ANY); 4-19: two bits of type per light; 20: some light
+    // has a specular colour; 21-28: which ones.
     const std::size_t count = std::min(lights.size(), static_cast<std::size_t>(MAX_LIGHTS));
     std::uint32_t layout = static_cast<std::uint32_t>(count) + 1u;
-    bool specular = false;
+    std::uint32_t specular = 0;
     for (std::size_t i = 0; i < count; ++i) {
+        const auto bit = static_cast<std::uint32_t>(i);
         const auto type = static_cast<std::uint32_t>(lights[i].position.w) & 3u;
-        layout |= type << (4u + 2u * static_cast<std::uint32_t>(i));
-        specular = specular || glm::any(glm::notEqual(glm::vec3(lights[i].specular), glm::vec3(0)));
+        layout |= type << (4u + 2u * bit);
+        if (glm::any(glm::notEqual(glm::vec3(lights[i].specular), glm::vec3(0)))) {
+            specular |= 1u << bit;
+        }
     }
-    return specular ? layout | (1u << 20) : layout;
+    return specular != 0 ? layout | (1u << 20) | (specular << 21) : layout;
 }
 
 GpuLight to_gpu_light(const scene::Light& light, const glm::mat4& world) {

@@ -46,6 +46,9 @@ TEST(LightLayout, PacksCountTypesAndSpecular) {
     EXPECT_EQ(layout & 0xfu, 4u);
     EXPECT_EQ((layout >> 4) & 0xffffu, 1u | (2u << 2) | (0u << 4));
     EXPECT_EQ((layout >> 20) & 1u, 1u) << "one light has a specular colour";
+    EXPECT_TRUE(render::layout_has_specular(layout));
+    EXPECT_EQ(render::layout_specular_lights(layout), 4u) << "light 2 alone";
+    EXPECT_EQ(render::layout_specular_lights(render::light_layout(std::span(&sun, 1))), 0u);
     EXPECT_NE(render::light_layout({}), render::LIGHTS_ANY) << "no lights: count 0, not 'any'";
     const std::vector<render::GpuLight> many(12, light_of(1, glm::vec3(0.0f)));
     EXPECT_EQ(render::light_layout(many) & 0xfu, static_cast<std::uint32_t>(render::MAX_LIGHTS) + 1)
@@ -68,6 +71,12 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     EXPECT_EQ(constant(d, render::SPEC_LIGHT_SPECULAR), 0u);
     EXPECT_EQ(constant(d, render::SPEC_TEXTURED), 1u);
     EXPECT_EQ(constant(d, render::SPEC_UNLIT), 1u);
+    const std::vector<render::GpuLight> shiny = {light_of(1, glm::vec3(0.5f)),
+                                                 light_of(0, glm::vec3(0.0f)),
+                                                 light_of(0, glm::vec3(0.0f, 0.0f, 0.1f))};
+    key.lights = render::light_layout(shiny);
+    EXPECT_EQ(constant(render::scene_pipeline_base(key, {}), render::SPEC_LIGHT_SPECULAR), 5u)
+        << "lights 0 and 2 have specular colours, the sun between them none";
 
     render::PipelineKey other = key;
     other.lights = render::LIGHTS_ANY;
@@ -206,6 +215,16 @@ TEST_F(LightLayoutGpu, TwoSunsWithoutSpecularDrawWhatTheLoopDraws) {
     low.direction = {-0.6f, -0.2f, -0.7f, 0.0f};
     low.diffuse = {0.2f, 0.3f, 0.6f, 0.0f};
     expect_specialised_matches_loop({sun(glm::vec3(0.0f)), low});
+}
+
+// The demo level's layout: a point light with specular, then a fill sun without, whose
+// reflection and power the specialised pipeline leaves out.
+TEST_F(LightLayoutGpu, PointWithSpecularThenPlainSunDrawWhatTheLoopDraws) {
+    render::GpuLight point = light_of(1, glm::vec3(0.6f));
+    point.position = {-1.0f, 2.0f, 3.0f, 1.0f};
+    render::GpuLight fill = sun(glm::vec3(0.0f));
+    fill.diffuse = {0.2f, 0.2f, 0.3f, 0.0f};
+    expect_specialised_matches_loop({point, fill});
 }
 
 TEST_F(LightLayoutGpu, TwoSunsWithSpecularDrawWhatTheLoopDraws) {

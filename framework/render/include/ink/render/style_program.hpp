@@ -138,7 +138,7 @@ inline constexpr std::uint32_t SPEC_WRITE_ID = 12;
 /// Specialisation constant id of surface.glsl's TEXTURED (the base colour texture is sampled).
 inline constexpr std::uint32_t SPEC_TEXTURED = 13;
 /// Specialisation constant ids of lighting.glsl's LIGHT_COUNT (-1: the frame's count, a loop),
-/// LIGHT_TYPES (two bits per light) and LIGHT_SPECULAR (some light has a specular colour).
+/// LIGHT_TYPES (two bits per light) and LIGHT_SPECULAR (one bit per light with a specular colour).
 inline constexpr std::uint32_t SPEC_LIGHT_COUNT = 14;
 inline constexpr std::uint32_t SPEC_LIGHT_TYPES = 15;
 inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
