@@ -1,13 +1,13 @@
 // The paper's lighting: per light, C_bright += DFO * (L_diff * diffuse + L_spec * specular +
 // L_amb) with the diffuse fall-off DFO = min(k / r^2, 1) (1 for directional lights), Lambert
 // diffuse and Phong specular. Needs frame.glsl.
-// Specialisation constants 14-16, the frame's light layout (render::light_layout): LIGHT_COUNT
+// Specialisation constants 14-16 and 20, the frame's light layout (render::light_layout): LIGHT_COUNT
 // lights (-1: loop over the frame's count, for any lights), light i of type
 // (LIGHT_TYPES >> 2i) & 3, with a specular colour if bit i of LIGHT_SPECULAR is set. With a known
 // count the loop unrolls and each light's type folds to one path: llvmpipe shades a whole block
 // of pixels at once and would otherwise run every path and gather every light field per pixel. A
 // light without specular (a fill sun) skips its reflection and power (a light's specular
-// colour of zero adds exactly zero).
+// colour of zero adds exactly zero). LIGHT_RANGED false when no light has a range: no range test.
 //
 // The loop's count (LIGHTS_ANY pipelines) is a parameter, not read here from the frame
 // uniforms: Mesa 22.3's lavapipe "inlines" uniform values that control loops and recompiles the
@@ -19,6 +19,7 @@
 layout(constant_id = 14) const int LIGHT_COUNT = -1;
 layout(constant_id = 15) const uint LIGHT_TYPES = 0u;
 layout(constant_id = 16) const uint LIGHT_SPECULAR = 0xffu;
+layout(constant_id = 20) const bool LIGHT_RANGED = true;
 
 // Light arriving at a surface point, split so styles can use the diffuse part alone.
 struct LightSum {
@@ -44,7 +45,7 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
             l = to_light * inversesqrt(r2);
             dfo = min(light.diffuse.w / r2, 1.0);
             float range = light.specular.w;
-            if (range > 0.0 && r2 > range * range) {
+            if (LIGHT_RANGED && range > 0.0 && r2 > range * range) {
                 dfo = 0.0;
             }
             if (type == INK_LIGHT_SPOT) {

@@ -138,6 +138,7 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
         d.spec_constants.push_back({SPEC_LIGHT_COUNT, layout_light_count(key.lights)});
         d.spec_constants.push_back({SPEC_LIGHT_TYPES, layout_light_types(key.lights)});
         d.spec_constants.push_back({SPEC_LIGHT_SPECULAR, layout_specular_lights(key.lights)});
+        d.spec_constants.push_back({SPEC_LIGHT_RANGED, layout_has_range(key.lights) ? 1u : 0u});
     }
     return d;
 }

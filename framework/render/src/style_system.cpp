@@ -152,7 +152,7 @@ PipelineKey object_key_flags(const MaterialInfo& material, const MeshInfo& mesh,
 
 std::uint32_t light_layout(std::span<const GpuLight> lights) {
     // Bits 0-3: count + 1 (0 is LIGHTS_ANY); 4-19: two bits of type per light; 20: some light
-    // has a specular colour; 21-28: which ones.
+    // has a specular colour; 21-28: which ones; 29: some light has a range.
     const std::size_t count = std::min(lights.size(), static_cast<std::size_t>(MAX_LIGHTS));
     std::uint32_t layout = static_cast<std::uint32_t>(count) + 1u;
     std::uint32_t specular = 0;
@@ -162,6 +162,9 @@ std::uint32_t light_layout(std::span<const GpuLight> lights) {
         layout |= type << (4u + 2u * bit);
         if (glm::any(glm::notEqual(glm::vec3(lights[i].specular), glm::vec3(0)))) {
             specular |= 1u << bit;
+        }
+        if (lights[i].specular.w > 0.0f) { // lighting.glsl: a range of 0 (or less) is unlimited
+            layout |= 1u << 29;
         }
     }
     return specular != 0 ? layout | (1u << 20) | (specular << 21) : layout;

@@ -49,6 +49,10 @@ TEST(LightLayout, PacksCountTypesAndSpecular) {
     EXPECT_TRUE(render::layout_has_specular(layout));
     EXPECT_EQ(render::layout_specular_lights(layout), 4u) << "light 2 alone";
     EXPECT_EQ(render::layout_specular_lights(render::light_layout(std::span(&sun, 1))), 0u);
+    EXPECT_FALSE(render::layout_has_range(layout)) << "no light has a range";
+    std::vector<render::GpuLight> ranged = mixed;
+    ranged[1].specular.w = 6.0f;
+    EXPECT_TRUE(render::layout_has_range(render::light_layout(ranged)));
     EXPECT_NE(render::light_layout({}), render::LIGHTS_ANY) << "no lights: count 0, not 'any'";
     const std::vector<render::GpuLight> many(12, light_of(1, glm::vec3(0.0f)));
     EXPECT_EQ(render::light_layout(many) & 0xfu, static_cast<std::uint32_t>(render::MAX_LIGHTS) + 1)
@@ -69,6 +73,7 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     EXPECT_EQ(constant(d, render::SPEC_LIGHT_COUNT), 2u);
     EXPECT_EQ(constant(d, render::SPEC_LIGHT_TYPES), 2u | (1u << 2));
     EXPECT_EQ(constant(d, render::SPEC_LIGHT_SPECULAR), 0u);
+    EXPECT_EQ(constant(d, render::SPEC_LIGHT_RANGED), 0u);
     EXPECT_EQ(constant(d, render::SPEC_TEXTURED), 1u);
     EXPECT_EQ(constant(d, render::SPEC_UNLIT), 1u);
     const std::vector<render::GpuLight> shiny = {light_of(1, glm::vec3(0.5f)),
@@ -77,6 +82,11 @@ TEST(LightLayout, KeysBecomeSpecialisationConstants) {
     key.lights = render::light_layout(shiny);
     EXPECT_EQ(constant(render::scene_pipeline_base(key, {}), render::SPEC_LIGHT_SPECULAR), 5u)
         << "lights 0 and 2 have specular colours, the sun between them none";
+    std::vector<render::GpuLight> ranged = shiny;
+    ranged[0].specular.w = 6.0f;
+    key.lights = render::light_layout(ranged);
+    EXPECT_EQ(constant(render::scene_pipeline_base(key, {}), render::SPEC_LIGHT_RANGED), 1u)
+        << "a light with a range: its test stays";
 
     render::PipelineKey other = key;
     other.lights = render::LIGHTS_ANY;

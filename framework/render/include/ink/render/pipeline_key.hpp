@@ -55,7 +55,8 @@ inline constexpr std::uint32_t LIGHTS_ANY = 0;
 
 /// A PipelineKey::lights other than LIGHTS_ANY, taken apart as render::light_layout() packs it:
 /// bits 0-3 the light count + 1, two bits of type per light from bit 4 (scene::LightType), bit 20
-/// whether any light has a specular colour, from bit 21 one bit per light that has.
+/// whether any light has a specular colour, from bit 21 one bit per light that has, bit 29 whether
+/// any light has a range.
 constexpr std::uint32_t layout_light_count(std::uint32_t lights) {
     return (lights & 0xfu) - 1u;
 }
@@ -69,6 +70,9 @@ constexpr bool layout_has_specular(std::uint32_t lights) {
 /// One bit per light with a specular colour, light 0 lowest (LIGHT_SPECULAR in lighting.glsl).
 constexpr std::uint32_t layout_specular_lights(std::uint32_t lights) {
     return (lights >> 21) & 0xffu;
+}
+constexpr bool layout_has_range(std::uint32_t lights) {
+    return ((lights >> 29) & 1u) != 0;
 }
 
 /// Compact pipeline selector. Trivially copyable, no padding: hashed and compared as bytes.

@@ -142,6 +142,8 @@ inline constexpr std::uint32_t SPEC_TEXTURED = 13;
 inline constexpr std::uint32_t SPEC_LIGHT_COUNT = 14;
 inline constexpr std::uint32_t SPEC_LIGHT_TYPES = 15;
 inline constexpr std::uint32_t SPEC_LIGHT_SPECULAR = 16;
+/// Specialisation constant id of lighting.glsl's LIGHT_RANGED (some light has a range).
+inline constexpr std::uint32_t SPEC_LIGHT_RANGED = 20;
 /// Specialisation constant id of surface.glsl's UNLIT (KHR_materials_unlit material).
 inline constexpr std::uint32_t SPEC_UNLIT = 17;
 /// Specialisation constant id of surface.glsl's EMISSIVE (the material emits: KEY_EMISSIVE).
