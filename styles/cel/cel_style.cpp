@@ -71,17 +71,35 @@ Result<void> parse_cel_params(JsonReader& in, CelParams& p) {
     return {};
 }
 
+namespace {
+
+// The thresholds as linear luminance (color::srgb_encode_fit_inverse, a bisection). Style data
+// is written for every object every frame and most objects share their thresholds, so the last
+// conversion is kept.
+glm::vec4 linear_thresholds(const std::array<float, MAX_BANDS>& thresholds) {
+    thread_local std::array<float, MAX_BANDS> last{-1.0f, -1.0f, -1.0f, -1.0f};
+    thread_local glm::vec4 linear{0.0f};
+    if (thresholds != last) {
+        for (std::size_t i = 0; i < MAX_BANDS; ++i) {
+            linear[static_cast<glm::length_t>(i)] = color::srgb_encode_fit_inverse(thresholds[i]);
+        }
+        last = thresholds;
+    }
+    return linear;
+}
+
+} // namespace
+
 void write_cel_params(const CelParams& p, render::StyleData& out, std::size_t first) {
     INK_CHECK(first + 6 < out.size(), "write_cel_params: the cel data runs past the style data");
     out[first] = {static_cast<float>(p.shades), p.dark_floor, static_cast<float>(p.bands), 0.0f};
     out[first + 1] = {p.thresholds[0], p.thresholds[1], p.thresholds[2], p.thresholds[3]};
     for (std::size_t i = 0; i < MAX_BANDS; ++i) {
         out[first + 2 + i] = glm::vec4(p.band_colors[i], 1.0f);
-        // cel.glsl compares the light's linear luminance with these, as the encoded intensity
-        // with the thresholds (the shaders' encode rises): no encode per pixel.
-        out[first + 6][static_cast<glm::length_t>(i)] =
-            color::srgb_encode_fit_inverse(p.thresholds[i]);
     }
+    // cel.glsl compares the light's linear luminance with these, as the encoded intensity with
+    // the thresholds (the shaders' encode rises): no encode per pixel.
+    out[first + 6] = linear_thresholds(p.thresholds);
 }
 
 std::string_view CelStyle::name() const {

@@ -37,8 +37,10 @@ float srgb_encode_inverse(float encoded) {
             float s1 = sqrt(x);
             float s2 = sqrt(s1);
             float s3 = sqrt(s2);
-            float slope = 0.64238559 / (2.0 * s1) + 0.71208903 / (4.0 * s2 * s2 * s2) -
-                          0.33686147 / (8.0 * s3 * s3 * s3 * s3 * s3 * s3 * s3) - 0.01756997;
+            // d/dx of srgb_encode's power segment (color.glsl, INK_SRGB_FIT).
+            float slope = INK_SRGB_FIT.x / (2.0 * s1) + INK_SRGB_FIT.y / (4.0 * s2 * s2 * s2) +
+                          INK_SRGB_FIT.z / (8.0 * s3 * s3 * s3 * s3 * s3 * s3 * s3) +
+                          INK_SRGB_FIT.w;
             x -= (srgb_encode(x) - encoded) / slope;
         }
     }
