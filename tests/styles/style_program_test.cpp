@@ -253,6 +253,13 @@ TEST_F(StylePrograms, CelParamsFillTheStyleData) {
     EXPECT_EQ(d[3], glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));
     EXPECT_EQ(of("cel-rgb", &p).second[6], linear) << "every cel model writes them";
     EXPECT_EQ(d[7], glm::vec4(0.0f)) << "data past the cel block is left alone";
+    // The conversion is kept between objects: objects with other thresholds get their own.
+    CelParams q = p;
+    q.thresholds = {0.5f, 0.7f, 0.9f, 1.0f};
+    const render::StyleData e = of("cel-bands", &q).second;
+    EXPECT_EQ(e[6].x, styles::color::srgb_encode_fit_inverse(0.5f));
+    EXPECT_NE(e[6], linear);
+    EXPECT_EQ(of("cel-bands", &p).second[6], linear) << "and back";
     EXPECT_EQ(of("plain", &p).second[0], glm::vec4(0.0f)) << "plain writes no style data";
 }
 
