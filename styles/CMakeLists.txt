@@ -31,7 +31,8 @@ ink_add_shaders(ink_style_shaders SOURCES
     plain/plain.frag
     cel/cel.frag
     hatch/hatch.frag
-    # plain reads none of the optional varyings by itself, cel its style data (v_draw).
-    VARIED plain/mesh.vert@0 plain/plain.frag@0 cel/cel.frag@4
+    # plain reads none of the optional varyings by itself; cel its style data, from v_draw
+    # unless the pipeline passes it in the base colour's alpha (render::SPEC_STYLE_IN_ALPHA).
+    VARIED plain/mesh.vert@0 plain/plain.frag@0 cel/cel.frag@0
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(ink_styles ink_style_shaders)

@@ -3,7 +3,8 @@
 // cel-rgb, cel-hsl and cel-bands: the paper's lighting in linear space, then a quantizer on the
 // sRGB-encoded result (quantize.glsl, cel.glsl). Inputs: surface.glsl varyings, frame lights,
 // ObjectData .emissive (w = 1: unlit) and the style data CelStyle writes: style[0].y dark floor
-// (read from its copy in the push constants, DrawConstants::style), style[2 + band] band colours
+// (its copy in the push constants, DrawConstants::style, passed on by mesh.vert in v_draw or,
+// for opaque draws, in the base colour's alpha: draw_style_y()), style[2 + band] band colours
 // and, for cel-bands, its thresholds as linear luminance: the first two at style[0].xy, all of
 // them at style[6] (style[1] keeps them as given).
 // Specialisation constants: 0 CEL_MODE (0 cel-rgb, 1 cel-hsl, 2 cel-bands), 1 SHADES (n_s of

@@ -52,7 +52,7 @@ vec3 cel_shade_as(vec4 base, vec4 emissive, LightSum light, bool scaled, float p
         // values.
         vec3 lit = unlit ? base.rgb : base.rgb * light_sum + emissive.rgb;
         // From the push constants when the cel data leads the style data (cel-rgb, cel-hsl).
-        float dark_floor = first == 0 ? draw_style().y : draw_object.object.style[first].y;
+        float dark_floor = first == 0 ? draw_style_y() : draw_object.object.style[first].y;
         // Counting steps beats encoding up to about 8 shades on lavapipe (docs/perf.md).
         if (CEL_MODE == CEL_RGB && !scaled && SHADES <= INK_LINEAR_STEPS_MAX) {
             color = max(quantize_linear(lit, SHADES), dark_floor * srgb_encode(base.rgb));

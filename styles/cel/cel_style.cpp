@@ -147,13 +147,18 @@ void CelStyle::write_object(const ecs::World& world, ecs::Entity e, render::Styl
 
 gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,
                                        const render::SceneTargets& targets) const {
-    // The cel models read their style data from v_draw (draw_style()), the rest as the key
-    // says (styles/CMakeLists.txt builds cel.frag for every set with VARYING_DRAW).
-    const std::uint8_t varyings = render::surface_varyings(key, render::VARYING_DRAW);
+    // cel-rgb and cel-hsl read only their dark floor (style[0].y) of v_draw, which opaque draws
+    // pass in the base colour's alpha instead; cel-bands reads two thresholds (draw_style()).
+    const bool in_alpha = m_mode != CelMode::Bands && render::style_fits_alpha(key);
+    const std::uint8_t varyings =
+        render::surface_varyings(key, in_alpha ? 0 : render::VARYING_DRAW);
     gpu::PipelineDesc d = render::scene_pipeline_base(key, targets, varyings);
     d.name = std::string(name());
     d.fragment_shader = render::surface_shader("cel.frag", varyings);
     d.spec_constants.push_back({CEL_CONSTANT_MODE, static_cast<std::uint32_t>(m_mode)});
+    if (in_alpha) {
+        d.spec_constants.push_back({render::SPEC_STYLE_IN_ALPHA, 1u});
+    }
     if (m_mode == CelMode::Bands) {
         // cel-bands reads the base colour only encoded (the band colour multiplies it).
         render::encode_base_per_vertex(key, d);

@@ -42,6 +42,9 @@ vec4 surface_base_color() {
     if (ALPHA_MASK && c.a < draw.alpha_cutoff) {
         discard;
     }
+    if (STYLE_IN_ALPHA) {
+        c.a = 1.0; // opaque (glTF: alpha ignored); v_base_color.a is the style's
+    }
     return c;
 }
 

@@ -48,6 +48,11 @@ const uvec4 v_draw = uvec4(0u);
 // pipelines set only where no linear base colour is read and no texture multiplies it).
 layout(location = 5) flat INK_VARYING vec4 v_base_color;
 layout(constant_id = 19) const bool BASE_ENCODED = false;
+// Specialisation constant 21 (render::SPEC_STYLE_IN_ALPHA): v_base_color.a carries draw.style.y
+// instead of the material's alpha, which opaque draws do not show (the surface reads alpha 1).
+// A style whose fragments read only that of v_draw then needs no v_draw: one flat uvec4 less
+// for every vertex and triangle (docs/perf.md). Read it with draw_style_y().
+layout(constant_id = 21) const bool STYLE_IN_ALPHA = false;
 #if INK_HAS_VARYING(INK_VARYING_EMISSIVE)
 layout(location = 6) flat INK_VARYING vec4 v_emissive; // draw.emissive
 #elif !defined(INK_VERTEX_STAGE)
@@ -58,6 +63,11 @@ const vec4 v_emissive = vec4(0.0); // KEY_EMISSIVE unset: the material's emissiv
 // The draw's style[0].xy (DrawConstants::style).
 vec2 draw_style() {
     return uintBitsToFloat(v_draw.zw);
+}
+
+// The draw's style[0].y, wherever the pipeline passes it.
+float draw_style_y() {
+    return STYLE_IN_ALPHA ? v_base_color.a : draw_style().y;
 }
 #endif
 

@@ -36,8 +36,8 @@ void main() {
 #if INK_HAS_VARYING(INK_VARYING_DRAW)
     v_draw = uvec4(draw.id, uint(frame.params.z), floatBitsToUint(draw.style));
 #endif
-    v_base_color = BASE_ENCODED ? vec4(srgb_encode(draw.base_color.rgb), draw.base_color.a)
-                                : draw.base_color;
+    v_base_color = vec4(BASE_ENCODED ? srgb_encode(draw.base_color.rgb) : draw.base_color.rgb,
+                        STYLE_IN_ALPHA ? draw.style.y : draw.base_color.a);
 #if INK_HAS_VARYING(INK_VARYING_EMISSIVE)
     v_emissive = draw.emissive;
 #endif

@@ -208,8 +208,43 @@ TEST_F(StylePrograms, PlainUnderASunDeclaresNoOptionalVarying) {
     EXPECT_EQ(plain.fragment_shader, "plain.frag.v0.spv");
     key.style = id("cel-hsl");
     const gpu::PipelineDesc cel = program("cel-hsl").specialize(key, m_library.targets());
-    EXPECT_EQ(cel.vertex_shader, "mesh.vert.v4.spv") << "cel reads its style data from v_draw";
-    EXPECT_EQ(cel.fragment_shader, "cel.frag.v4.spv");
+    EXPECT_EQ(cel.vertex_shader, "mesh.vert.v0.spv") << "the dark floor comes in the alpha";
+    EXPECT_EQ(cel.fragment_shader, "cel.frag.v0.spv");
+}
+
+// cel-rgb and cel-hsl read only their dark floor of v_draw: opaque draws pass it in the base
+// colour's alpha, which blended and alpha-tested draws need for themselves. cel-bands reads two
+// thresholds and keeps v_draw.
+TEST_F(StylePrograms, OpaqueCelDrawsPassTheDarkFloorInTheBaseAlpha) {
+    const render::GpuLight sun{};
+    render::PipelineKey key;
+    key.lights = render::light_layout(std::span(&sun, 1));
+    key.style_bits = 4;
+    for (const char* name : {"cel-rgb", "cel-hsl"}) {
+        key.style = id(name);
+        key.flags = 0;
+        const gpu::PipelineDesc opaque = program(name).specialize(key, m_library.targets());
+        EXPECT_EQ(constant(opaque, render::SPEC_STYLE_IN_ALPHA), 1u) << name;
+        EXPECT_EQ(opaque.vertex_shader, "mesh.vert.v0.spv") << name;
+        for (const auto flag : {render::KEY_ALPHA_BLEND, render::KEY_ALPHA_MASK}) {
+            key.flags = static_cast<std::uint8_t>(flag);
+            const gpu::PipelineDesc d = program(name).specialize(key, m_library.targets());
+            EXPECT_FALSE(has_constant(d, render::SPEC_STYLE_IN_ALPHA)) << name << " " << flag;
+            EXPECT_EQ(d.vertex_shader, "mesh.vert.v4.spv") << name << " " << flag;
+            EXPECT_EQ(d.fragment_shader, "cel.frag.v4.spv") << name << " " << flag;
+        }
+    }
+    key.flags = 0;
+    for (const char* name : {"plain", "cel-bands", "hatch", "combined"}) {
+        key.style = id(name);
+        EXPECT_FALSE(has_constant(program(name).specialize(key, m_library.targets()),
+                                  render::SPEC_STYLE_IN_ALPHA))
+            << name;
+    }
+    EXPECT_TRUE(render::style_fits_alpha(render::PipelineKey{}));
+    render::PipelineKey blended;
+    blended.flags = static_cast<std::uint8_t>(render::KEY_ALPHA_BLEND | render::KEY_TEXTURED);
+    EXPECT_FALSE(render::style_fits_alpha(blended));
 }
 
 TEST_F(StylePrograms, KeyBitsComeFromCelParamsAndOutOfRangeBitsAreClamped) {

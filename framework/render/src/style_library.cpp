@@ -149,6 +149,10 @@ void encode_base_per_vertex(const PipelineKey& key, gpu::PipelineDesc& desc) {
     }
 }
 
+bool style_fits_alpha(const PipelineKey& key) {
+    return (key.flags & (KEY_ALPHA_BLEND | KEY_ALPHA_MASK)) == 0;
+}
+
 Result<scene::StyleId> StyleLibrary::add(std::unique_ptr<StyleProgram> program) {
     INK_CHECK(program != nullptr, "StyleLibrary::add: null program");
     const std::string name(program->name());

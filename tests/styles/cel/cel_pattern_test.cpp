@@ -39,6 +39,7 @@ struct PatternCase {
     int shades;
     float ambient;
     float dark_floor = 0.12f; ///< CelParams::dark_floor (the default unless a case says)
+    float alpha = 1.0f;       ///< the material's alpha (the draws are opaque)
 };
 
 std::ostream& operator<<(std::ostream& os, const PatternCase& c) {
@@ -217,7 +218,7 @@ TEST_P(CelPattern, EveryPixelMatchesTheCpuReferenceWithin2Of255) {
             const glm::mat4 model =
                 glm::scale(glm::translate(glm::mat4(1.0f), origin), glm::vec3(step, step, 1.0f));
             add_draw(draws, style, *mesh, m_renderer->default_material(), y * CELLS + x + 1,
-                     glm::vec4(cells[y * CELLS + x], 1.0f), model, 0, render::KEY_DOUBLE_SIDED);
+                     glm::vec4(cells[y * CELLS + x], c.alpha), model, 0, render::KEY_DOUBLE_SIDED);
         }
     }
     const render::GpuLight lights[] = {test::ambient_only_light(c.ambient)};
@@ -229,6 +230,10 @@ TEST_P(CelPattern, EveryPixelMatchesTheCpuReferenceWithin2Of255) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
         expected[i] = reference(c, draws.objects[i], cells[i]);
     }
+    // Opaque cel-rgb and cel-hsl draws pass their dark floor in the base colour's alpha
+    // (render::SPEC_STYLE_IN_ALPHA) and write alpha 1, whatever the material's alpha.
+    const bool opaque_alpha = c.model == "cel-rgb" || c.model == "cel-hsl";
+    int alpha_failures = 0;
     float worst = 0.0f;
     int failures = 0;
     std::ostringstream first;
@@ -238,6 +243,7 @@ TEST_P(CelPattern, EveryPixelMatchesTheCpuReferenceWithin2Of255) {
             ASSERT_EQ(frame.object(x, y), cell + 1) << "cell of pixel " << x << ", " << y;
             const glm::vec3 ref = expected[cell];
             const glm::u8vec4 got = frame.rgba(x, y);
+            alpha_failures += opaque_alpha && got.a != 255 ? 1 : 0;
             float diff = 0.0f;
             for (int i = 0; i < 3; ++i) {
                 diff = std::max(diff, std::abs(static_cast<float>(got[i]) - ref[i] * 255.0f));
@@ -256,6 +262,7 @@ TEST_P(CelPattern, EveryPixelMatchesTheCpuReferenceWithin2Of255) {
     std::printf("[ %s ] %u pixels, %u colours: max |GPU - CPU| = %.3f / 255; %d colours moved "
                 "off a step\n",
                 c.name, SIZE * SIZE, CELLS * CELLS, worst, nudged);
+    EXPECT_EQ(alpha_failures, 0) << "pixels of an opaque draw with alpha below 1";
     EXPECT_EQ(failures, 0) << failures << " pixels differ by more than " << TOLERANCE
                            << "/255 (max " << worst << "):" << first.str();
     test::save_test_image(frame.color, std::string("pattern_") + c.name);
@@ -272,6 +279,7 @@ INSTANTIATE_TEST_SUITE_P(
                       PatternCase{"rgb_n16_lit", "cel-rgb", 16, 1.0f},
                       PatternCase{"rgb_n3_dark_floor", "cel-rgb", 3, 0.05f},
                       PatternCase{"rgb_n3_floor_035", "cel-rgb", 3, 0.05f, 0.35f},
+                      PatternCase{"rgb_n3_floor_035_alpha", "cel-rgb", 3, 0.05f, 0.35f, 0.4f},
                       PatternCase{"hsl_n4_lit", "cel-hsl", 4, 1.0f},
                       PatternCase{"hsl_n4_dim", "cel-hsl", 4, 0.25f},
                       PatternCase{"hsl_n2_lit", "cel-hsl", 2, 1.0f},
@@ -279,6 +287,7 @@ INSTANTIATE_TEST_SUITE_P(
                       PatternCase{"hsl_n16_lit", "cel-hsl", 16, 1.0f},
                       PatternCase{"hsl_n3_dark_floor", "cel-hsl", 3, 0.05f},
                       PatternCase{"hsl_n3_floor_035", "cel-hsl", 3, 0.05f, 0.35f},
+                      PatternCase{"hsl_n3_floor_035_alpha", "cel-hsl", 3, 0.05f, 0.35f, 0.4f},
                       PatternCase{"bands_band0", "cel-bands", 4, 0.02f},
                       PatternCase{"bands_band1", "cel-bands", 4, 0.2f},
                       PatternCase{"bands_band2", "cel-bands", 4, 0.5f},

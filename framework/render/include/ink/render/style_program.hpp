@@ -153,6 +153,11 @@ inline constexpr std::uint32_t SPEC_EMISSIVE = 18;
 /// once a pixel (surface_base_encoded()). Only for styles that read no linear base colour, and
 /// untextured materials (a texture multiplies the linear colour): encode_base_per_vertex().
 inline constexpr std::uint32_t SPEC_BASE_ENCODED = 19;
+/// Specialisation constant id of varyings.glsl's STYLE_IN_ALPHA, read by mesh.vert and the
+/// fragment shader: v_base_color.a carries DrawConstants::style.y in place of the material's
+/// alpha, and the surface's alpha is 1 (draw_style_y()). Only for opaque keys:
+/// style_fits_alpha().
+inline constexpr std::uint32_t SPEC_STYLE_IN_ALPHA = 21;
 
 /// The optional varyings between mesh.vert and a scene fragment shader (the INK_VARYING_* bits of
 /// styles/common/varyings.glsl); the normal and base colour are always there. lavapipe does not
@@ -191,5 +196,11 @@ gpu::PipelineDesc scene_pipeline_base(const PipelineKey& key, const SceneTargets
 /// (surface_base_encoded()): sets SPEC_BASE_ENCODED unless the key is textured, so mesh.vert
 /// encodes the base colour once a vertex. On lavapipe that is about 3 % of a cel-bands frame.
 void encode_base_per_vertex(const PipelineKey& key, gpu::PipelineDesc& desc);
+
+/// Whether a key's draws can pass style[0].y in the base colour's alpha (SPEC_STYLE_IN_ALPHA):
+/// they are opaque, neither blended nor alpha-tested, so nothing reads the material's alpha
+/// (glTF: an opaque material's alpha is ignored). A style whose fragments read nothing else of
+/// v_draw then leaves VARYING_DRAW out of its style reads: one vertex output less.
+[[nodiscard]] bool style_fits_alpha(const PipelineKey& key);
 
 } // namespace ink::render
