@@ -11,7 +11,8 @@
 
 struct GpuLight {
     vec4 position;  // xyz world position (point, spot); w = type
-    vec4 direction; // xyz direction the light travels (directional, spot); w = cos(outer cone)
+    vec4 direction; // xyz unit direction the light travels (directional, spot); w = cos(outer
+                    // cone). The renderer normalises it (render::unit_light_direction).
     vec4 diffuse;   // rgb L_diff; w = k of the diffuse fall-off DFO = min(k / r^2, 1)
     vec4 specular;  // rgb L_spec; w = range (0: unlimited)
     vec4 ambient;   // rgb L_amb; w = cos(inner cone)

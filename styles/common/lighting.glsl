@@ -38,7 +38,7 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
         float dfo = 1.0;
         float cone = 1.0;
         if (type == INK_LIGHT_DIRECTIONAL) {
-            l = -normalize(light.direction.xyz);
+            l = -light.direction.xyz; // unit length already (frame.glsl)
         } else {
             vec3 to_light = light.position.xyz - world_pos;
             float r2 = max(dot(to_light, to_light), 1e-8);
@@ -49,7 +49,7 @@ LightSum gather_light(vec3 world_pos, vec3 n, vec3 view_dir, int count) {
                 dfo = 0.0;
             }
             if (type == INK_LIGHT_SPOT) {
-                float c = dot(-l, normalize(light.direction.xyz));
+                float c = dot(-l, light.direction.xyz);
                 cone = smoothstep(light.direction.w, light.ambient.w, c);
             }
         }

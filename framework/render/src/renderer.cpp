@@ -459,7 +459,10 @@ Result<void> Renderer::record(gpu::CommandList& cmd, const FrameScene& frame, gp
                   1.0f / static_cast<float>(extent.height)};
     const auto light_count = std::min<std::size_t>(frame.lights.size(), MAX_LIGHTS);
     u.params = {frame.time, frame.shininess, static_cast<float>(light_count), 0.0f};
-    std::copy_n(frame.lights.begin(), light_count, u.lights);
+    for (std::size_t i = 0; i < light_count; ++i) {
+        u.lights[i] = frame.lights[i];
+        u.lights[i].direction = unit_light_direction(frame.lights[i].direction);
+    }
     std::memcpy(m_device.mapped(buffers.uniforms), &u, sizeof(u));
     if (!frame.draws.objects.empty()) {
         std::memcpy(m_device.mapped(buffers.objects), frame.draws.objects.data(),

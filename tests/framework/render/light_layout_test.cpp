@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -177,6 +178,21 @@ class LightLayoutGpu : public test::RenderTest {
         EXPECT_GT(lit, 1000u) << "the torus is drawn and lit";
     }
 
+    // The torus lit by `lights`, drawn with the pipeline specialised on their layout.
+    std::optional<gpu::HostImage> draw_lit(std::vector<render::GpuLight> lights) {
+        gpu::OffscreenPresenter presenter(device(), {160, 90});
+        m_frame.lights = std::move(lights);
+        render::PipelineKey key = m_frame.draws.items[0].key;
+        key.lights = render::light_layout(m_frame.lights);
+        m_frame.draws.items[0].key = key;
+        m_styles.unfreeze();
+        EXPECT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
+        m_styles.freeze();
+        auto image = frame(presenter, nullptr, true);
+        EXPECT_TRUE(image) << "the frame failed";
+        return image;
+    }
+
     render::GpuLight spot() const {
         render::GpuLight l = light_of(2, glm::vec3(0.4f));
         l.position = {0.0f, 3.0f, 2.0f, 2.0f};
@@ -242,6 +258,44 @@ TEST_F(LightLayoutGpu, TwoSunsWithSpecularDrawWhatTheLoopDraws) {
     low.direction = {-0.6f, -0.2f, -0.7f, 0.0f};
     low.ambient = {0.1f, 0.0f, 0.05f, 0.0f};
     expect_specialised_matches_loop({sun(glm::vec3(0.3f)), low});
+}
+
+// The renderer makes light directions unit length (render::unit_light_direction) and the
+// shaders use them as they are: a sun and a spot light whose directions are 4 and 1/4 times
+// as long draw the very same image (the scaling is exact in floating point).
+TEST_F(LightLayoutGpu, LightDirectionsOfAnyLengthDrawTheSameImage) {
+    const render::GpuLight sun_light = sun(glm::vec3(0.3f));
+    const render::GpuLight spot_light = spot();
+    const auto unit = draw_lit({sun_light, spot_light});
+    render::GpuLight long_sun = sun_light;
+    long_sun.direction = glm::vec4(glm::vec3(sun_light.direction) * 4.0f, sun_light.direction.w);
+    render::GpuLight short_spot = spot_light;
+    short_spot.direction =
+        glm::vec4(glm::vec3(spot_light.direction) * 0.25f, spot_light.direction.w);
+    const auto scaled = draw_lit({long_sun, short_spot});
+    ASSERT_TRUE(unit && scaled);
+    ASSERT_EQ(unit->bytes.size(), scaled->bytes.size());
+    std::size_t differ = 0;
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < unit->bytes.size(); ++i) {
+        differ += unit->bytes[i] != scaled->bytes[i] ? 1 : 0;
+        lit += unit->bytes[i] > 40 ? 1 : 0;
+    }
+    EXPECT_EQ(differ, 0u) << "bytes that changed with the directions' length";
+    EXPECT_GT(lit, 1000u) << "the torus is drawn and lit";
+}
+
+TEST(LightDirection, IsMadeUnitLengthAsTheShadersDidAndKeepsW) {
+    const glm::vec4 d(0.6f, -0.4f, -0.5f, 0.25f);
+    const glm::vec4 u = render::unit_light_direction(d);
+    const float length = std::sqrt((d.x * d.x + d.y * d.y) + d.z * d.z);
+    EXPECT_EQ(u.x, d.x / length);
+    EXPECT_EQ(u.y, d.y / length);
+    EXPECT_EQ(u.z, d.z / length);
+    EXPECT_EQ(u.w, 0.25f);
+    EXPECT_NEAR(glm::length(glm::vec3(u)), 1.0f, 1e-6f);
+    const glm::vec4 zero(0.0f, 0.0f, 0.0f, 0.5f);
+    EXPECT_EQ(render::unit_light_direction(zero), zero) << "a zero direction stays zero, no NaN";
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace ink::render {
@@ -14,11 +15,24 @@ inline constexpr int MAX_LIGHTS = 8;
 /// One light as the shaders read it (see frame.glsl GpuLight).
 struct GpuLight {
     glm::vec4 position{0.0f};  ///< xyz world position, w type (0 dir, 1 point, 2 spot)
-    glm::vec4 direction{0.0f}; ///< xyz direction of travel, w cos(outer cone)
+    glm::vec4 direction{0.0f}; ///< xyz direction of travel (any length), w cos(outer cone)
     glm::vec4 diffuse{0.0f};   ///< rgb L_diff, w fall-off k
     glm::vec4 specular{0.0f};  ///< rgb L_spec, w range
     glm::vec4 ambient{0.0f};   ///< rgb L_amb, w cos(inner cone)
 };
+
+/// A light's direction of travel as the frame uniforms carry it: xyz made unit length the way
+/// lavapipe's normalize() does (x / sqrt((x x + y y) + z z), each step rounded to float), w kept;
+/// a zero direction stays zero. The shaders use it as it is: normalising a uniform again in
+/// every pixel cost about 4 % of a frame's CPU time under one sun (docs/perf.md).
+[[nodiscard]] inline glm::vec4 unit_light_direction(glm::vec4 direction) {
+    const float length = std::sqrt((direction.x * direction.x + direction.y * direction.y) +
+                                   direction.z * direction.z);
+    if (!(length > 0.0f)) {
+        return direction;
+    }
+    return {direction.x / length, direction.y / length, direction.z / length, direction.w};
+}
 
 /// Per-frame uniforms (set 0, binding 0).
 struct FrameUniforms {
