@@ -5,8 +5,9 @@
 // ObjectData .emissive (w = 1: unlit) and the style data CelStyle writes: style[0].y dark floor
 // (its copy in the push constants, DrawConstants::style, passed on by mesh.vert in v_draw or,
 // for opaque draws, in the base colour's alpha: draw_style_y()), style[2 + band] band colours
-// and, for cel-bands, its thresholds as linear luminance: the first two at style[0].xy, all of
-// them at style[6] (style[1] keeps them as given).
+// and, for cel-bands, its thresholds as linear luminance: the first two at style[0].xy (the
+// second, like the dark floor, through draw_style_y()), all of them at style[6] (style[1]
+// keeps them as given).
 // Specialisation constants: 0 CEL_MODE (0 cel-rgb, 1 cel-hsl, 2 cel-bands), 1 SHADES (n_s of
 // cel-rgb / cel-hsl), 2 BANDS (cel-bands band count, 1..4). CEL_MODE is folded away when the
 // pipeline is specialised: no per-pixel branch on the style.

@@ -34,9 +34,14 @@ vec3 cel_shade_as(vec4 base, vec4 emissive, LightSum light, bool scaled, float p
             intensity = (unlit ? 1.0 : band_intensity(light_sum)) * pre;
             thresholds = draw_object.object.style[first + 1];
         } else {
-            // Up to three bands cel.frag reads its thresholds from the push constants.
+            // Up to three bands cel.frag reads its thresholds from the push constants' copy
+            // (v_draw), or, when the base colour's alpha carries the second, the first from the
+            // object's block: a gather per pixel costs less than v_draw's per-vertex traffic.
             intensity = unlit ? 1.0 : band_luminance(light_sum);
-            thresholds = first == 0 && BANDS <= 3 ? vec4(draw_style(), 1.0, 1.0)
+            vec2 first_two = STYLE_IN_ALPHA
+                                 ? vec2(draw_object.object.style[first + 6].x, draw_style_y())
+                                 : draw_style();
+            thresholds = first == 0 && BANDS <= 3 ? vec4(first_two, 1.0, 1.0)
                                                   : draw_object.object.style[first + 6];
         }
         // One load from the object's uniform block, indexed by the band (a local array indexed

@@ -147,9 +147,10 @@ void CelStyle::write_object(const ecs::World& world, ecs::Entity e, render::Styl
 
 gpu::PipelineDesc CelStyle::specialize(const render::PipelineKey& key,
                                        const render::SceneTargets& targets) const {
-    // cel-rgb and cel-hsl read only their dark floor (style[0].y) of v_draw, which opaque draws
-    // pass in the base colour's alpha instead; cel-bands reads two thresholds (draw_style()).
-    const bool in_alpha = m_mode != CelMode::Bands && render::style_fits_alpha(key);
+    // The cel models read style[0].y of v_draw (cel-rgb and cel-hsl their dark floor, cel-bands
+    // its second threshold), which opaque draws pass in the base colour's alpha instead;
+    // cel-bands then reads its first threshold from the object's block (cel.glsl).
+    const bool in_alpha = render::style_fits_alpha(key);
     const std::uint8_t varyings =
         render::surface_varyings(key, in_alpha ? 0 : render::VARYING_DRAW);
     gpu::PipelineDesc d = render::scene_pipeline_base(key, targets, varyings);

@@ -212,15 +212,15 @@ TEST_F(StylePrograms, PlainUnderASunDeclaresNoOptionalVarying) {
     EXPECT_EQ(cel.fragment_shader, "cel.frag.v0.spv");
 }
 
-// cel-rgb and cel-hsl read only their dark floor of v_draw: opaque draws pass it in the base
-// colour's alpha, which blended and alpha-tested draws need for themselves. cel-bands reads two
-// thresholds and keeps v_draw.
-TEST_F(StylePrograms, OpaqueCelDrawsPassTheDarkFloorInTheBaseAlpha) {
+// The cel models read only style[0].y of v_draw (cel-rgb and cel-hsl their dark floor,
+// cel-bands its second threshold): opaque draws pass it in the base colour's alpha, which
+// blended and alpha-tested draws need for themselves.
+TEST_F(StylePrograms, OpaqueCelDrawsPassTheirStyleValueInTheBaseAlpha) {
     const render::GpuLight sun{};
     render::PipelineKey key;
     key.lights = render::light_layout(std::span(&sun, 1));
     key.style_bits = 4;
-    for (const char* name : {"cel-rgb", "cel-hsl"}) {
+    for (const char* name : {"cel-rgb", "cel-hsl", "cel-bands"}) {
         key.style = id(name);
         key.flags = 0;
         const gpu::PipelineDesc opaque = program(name).specialize(key, m_library.targets());
@@ -235,7 +235,7 @@ TEST_F(StylePrograms, OpaqueCelDrawsPassTheDarkFloorInTheBaseAlpha) {
         }
     }
     key.flags = 0;
-    for (const char* name : {"plain", "cel-bands", "hatch", "combined"}) {
+    for (const char* name : {"plain", "hatch", "combined"}) {
         key.style = id(name);
         EXPECT_FALSE(has_constant(program(name).specialize(key, m_library.targets()),
                                   render::SPEC_STYLE_IN_ALPHA))
