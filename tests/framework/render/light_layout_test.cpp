@@ -140,18 +140,25 @@ TEST(LightLayout, KeyFlagsSayWhetherTheMaterialEmitsOrIsUnlit) {
 
 class LightLayoutGpu : public test::RenderTest {
   protected:
-    // Draws the torus lit by `lights` with the pipeline specialised on their layout, then with
-    // the LIGHTS_ANY loop (a frozen library falls back to it once a black point light changes
-    // the layout), and expects the same image; the loop really ran (a fallback was counted).
-    void expect_specialised_matches_loop(std::vector<render::GpuLight> lights) {
-        gpu::OffscreenPresenter presenter(device(), {160, 90});
+    // Lights the frame with `lights`, keys the torus's draw on their layout and prewarms (then
+    // freezes) its pipeline, so a frame that needs another one counts a fallback.
+    bool prewarm_for(std::vector<render::GpuLight> lights) {
         m_frame.lights = std::move(lights);
         render::PipelineKey key = m_frame.draws.items[0].key;
         key.lights = render::light_layout(m_frame.lights);
         m_frame.draws.items[0].key = key;
         m_styles.unfreeze();
-        ASSERT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
+        const bool ok = bool(m_styles.prewarm(device(), std::span(&key, 1)));
         m_styles.freeze();
+        return ok;
+    }
+
+    // Draws the torus lit by `lights` with the pipeline specialised on their layout, then with
+    // the LIGHTS_ANY loop (a frozen library falls back to it once a black point light changes
+    // the layout), and expects the same image; the loop really ran (a fallback was counted).
+    void expect_specialised_matches_loop(std::vector<render::GpuLight> lights) {
+        gpu::OffscreenPresenter presenter(device(), {160, 90});
+        ASSERT_TRUE(prewarm_for(std::move(lights)));
         const std::uint64_t fallbacks = m_styles.fallbacks();
         const auto special = frame(presenter, nullptr, true);
         ASSERT_TRUE(special);
@@ -181,13 +188,7 @@ class LightLayoutGpu : public test::RenderTest {
     // The torus lit by `lights`, drawn with the pipeline specialised on their layout.
     std::optional<gpu::HostImage> draw_lit(std::vector<render::GpuLight> lights) {
         gpu::OffscreenPresenter presenter(device(), {160, 90});
-        m_frame.lights = std::move(lights);
-        render::PipelineKey key = m_frame.draws.items[0].key;
-        key.lights = render::light_layout(m_frame.lights);
-        m_frame.draws.items[0].key = key;
-        m_styles.unfreeze();
-        EXPECT_TRUE(m_styles.prewarm(device(), std::span(&key, 1)));
-        m_styles.freeze();
+        EXPECT_TRUE(prewarm_for(std::move(lights)));
         auto image = frame(presenter, nullptr, true);
         EXPECT_TRUE(image) << "the frame failed";
         return image;
