@@ -142,15 +142,18 @@ class LightLayoutGpu : public test::RenderTest {
   protected:
     // Lights the frame with `lights`, keys the torus's draw on their layout and prewarms (then
     // freezes) its pipeline, so a frame that needs another one counts a fallback.
-    bool prewarm_for(std::vector<render::GpuLight> lights) {
+    ::testing::AssertionResult prewarm_for(std::vector<render::GpuLight> lights) {
         m_frame.lights = std::move(lights);
         render::PipelineKey key = m_frame.draws.items[0].key;
         key.lights = render::light_layout(m_frame.lights);
         m_frame.draws.items[0].key = key;
         m_styles.unfreeze();
-        const bool ok = bool(m_styles.prewarm(device(), std::span(&key, 1)));
+        auto warm = m_styles.prewarm(device(), std::span(&key, 1));
         m_styles.freeze();
-        return ok;
+        if (!warm) {
+            return ::testing::AssertionFailure() << "prewarm: " << warm.error().message;
+        }
+        return ::testing::AssertionSuccess();
     }
 
     // Draws the torus lit by `lights` with the pipeline specialised on their layout, then with
